@@ -1,0 +1,26 @@
+# rt_core: the physics kernel (pure: no CAN, DDS, YAML or files) and the real-time executive.
+add_library(liftsim_rt_core
+  src/spatial.cc
+  src/latency_histogram.cc
+  src/model.cc
+  src/box_hull.cc
+  src/drive.cc
+  src/crane_kinematics.cc
+  src/wire.cc
+  src/vessel_dynamics.cc
+  src/step.cc
+  src/initial_state.cc
+  src/state_hash.cc
+  src/executive.cc
+)
+add_library(liftsim::rt_core ALIAS liftsim_rt_core)
+target_include_directories(liftsim_rt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(liftsim_rt_core PUBLIC Eigen3::Eigen Threads::Threads)
+
+if(LIFTSIM_BUILD_TESTS)
+  foreach(t spatial latency_histogram spsc_ring model box_hull drive crane_kinematics wire
+            vessel_dynamics step initial_state state_hash executive)
+    liftsim_add_test(NAME rt_core_${t}_test SOURCES test/${t}_test.cc LIBS liftsim::rt_core
+                     LABELS unit)
+  endforeach()
+endif()

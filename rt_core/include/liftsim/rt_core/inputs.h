@@ -1,0 +1,28 @@
+#pragma once
+// Inputs: what arrives from outside for one step.
+
+#include <array>
+#include <cstdint>
+
+#include "liftsim/rt_core/capacity.h"
+
+namespace liftsim {
+
+// Normalised operator command for one crane, each axis in [-1, 1] (values outside are clamped by
+// the step). Signs are physical, not joystick directions (io maps joystick directions to these):
+//   slew  > 0: slew angle increases (counter-clockwise seen from above)
+//   luff  > 0: boom up (luff angle increases, radius decreases)
+//   hoist > 0: hoist up (paid-out length decreases)
+struct CraneCommand {
+  double slew = 0.0;
+  double luff = 0.0;
+  double hoist = 0.0;
+  bool emergency_stop = false;  // all drives of this crane stop at once (brakes)
+};
+
+struct Inputs {
+  std::int64_t step = -1;  // the step at which the loop consumed these inputs
+  std::array<CraneCommand, kMaxCranes> cranes{};
+};
+
+}  // namespace liftsim

@@ -1,0 +1,104 @@
+#pragma once
+// Model: everything that does not change during a run. Built once (by `scenarios`), finalised
+// with FinalizeModel(), then used as `const`. May allocate; State, Inputs and Outputs may not.
+
+#include <string>
+#include <vector>
+
+#include "liftsim/rt_core/spatial.h"
+
+namespace liftsim {
+
+// A rectangular barge-like hull. V's origin is midship, on the centreline, at the waterline.
+struct BoxHull {
+  double length_m = 0.0;
+  double beam_m = 0.0;
+  double draft_m = 0.0;
+  double depth_m = 0.0;  // keel to deck
+};
+
+struct VesselModel {
+  std::string id;
+  BoxHull hull;
+  double mass_kg = 0.0;            // equals the displaced mass (the hull floats at its draft)
+  Vec3 p_VG = Vec3::Zero();        // centre of gravity in V [m]
+  Mat3 I_G_V = Mat3::Zero();       // rotational inertia about G, expressed in V [kg m^2]
+  Mat6 added_mass = Mat6::Zero();  // constant added mass at V's origin, in V [kg, kg m, kg m^2]
+  Mat6 restoring = Mat6::Zero();   // linear hydrostatic + mooring restoring at V's origin
+  Mat6 damping = Mat6::Zero();     // linear damping at V's origin [N s/m, N m s/rad]
+
+  // Derived by FinalizeModel().
+  Mat6 rigid_body_mass = Mat6::Zero();     // M_RB at V's origin (includes the CoG offset)
+  Mat6 total_mass_inverse = Mat6::Zero();  // (M_RB + A)^-1
+};
+
+// Rate- and position-limited drive of one crane function. Normalised command c in [-1, 1] sets
+// the speed target c * max_speed; the speed moves towards it at no more than max_accel; the
+// position stays in [min, max] when `limited`.
+struct DriveLimits {
+  double max_speed = 0.0;  // [rad/s] or [m/s]
+  double max_accel = 0.0;  // [rad/s^2] or [m/s^2]
+  double min = 0.0;        // [rad] or [m]
+  double max = 0.0;        // [rad] or [m]
+  bool limited = true;
+};
+
+// Tension-only elastic wire. Tension T = EA/L0 (l - L0) + CA/L0 (dl/dt - dL0/dt) when l > L0,
+// else 0, where L0 is the unstretched (paid-out) length and l the distance tip to attachment.
+struct WireModel {
+  double ea_N = 0.0;   // axial stiffness E*A [N]
+  double ca_Ns = 0.0;  // axial damping C*A [N s] (strain-rate damping)
+};
+
+// A slewing, luffing boom crane with one main hoist, mounted on a vessel (or on the world when
+// vessel_index < 0). Frames: C is the crane base (on deck, z up, x along the boom at slew 0);
+// the boom foot is at p_CF; the boom tip T is at boom_length along the boom from the foot, at the
+// luff angle above C's x-y plane, after slewing about C's z axis.
+struct CraneModel {
+  std::string id;
+  int vessel_index = -1;
+  RigidTransform X_VC;       // crane base in the vessel frame (or in W for a fixed crane)
+  Vec3 p_CF = Vec3::Zero();  // boom foot pivot in C at slew 0 [m]
+  double boom_length_m = 0.0;
+  DriveLimits slew;   // slew angle about z_C [rad], positive counter-clockwise
+  DriveLimits luff;   // boom angle above horizontal [rad]
+  DriveLimits hoist;  // paid-out wire length [m]
+  WireModel wire;
+  int payload_index = -1;  // the payload hanging from the hook, -1 for none
+};
+
+// A rigid payload. L's origin is at its centre of gravity.
+struct PayloadModel {
+  std::string id;
+  Vec3 size_m = Vec3::Zero();  // box dimensions along L's axes [m]
+  double mass_kg = 0.0;
+  Mat3 I_L = Mat3::Zero();   // rotational inertia about the CoG, in L [kg m^2]
+  Vec3 p_LA = Vec3::Zero();  // wire attachment point in L [m]
+};
+
+// Initial values of the state that a scenario sets; the rest follows from statics.
+struct InitialConditions {
+  struct Crane {
+    double slew_rad = 0.0;
+    double luff_rad = 0.0;
+    double paid_out_m = 0.0;
+  };
+  std::vector<Crane> cranes;  // one per CraneModel
+};
+
+struct Model {
+  std::string name;
+  double dt_s = 1e-3;
+  double gravity_mps2 = 9.80665;
+  double water_density_kgpm3 = 1025.0;
+  std::vector<VesselModel> vessels;
+  std::vector<CraneModel> cranes;
+  std::vector<PayloadModel> payloads;
+  InitialConditions initial;
+};
+
+// Computes the derived members of each vessel. Returns an empty string on success, else a
+// description of what is inconsistent (counts over capacity, bad indices, non-positive masses).
+std::string FinalizeModel(Model* model);
+
+}  // namespace liftsim

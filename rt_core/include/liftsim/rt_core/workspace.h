@@ -1,0 +1,34 @@
+#pragma once
+// Scratch memory of the step, created from the model before the run so that Step() never
+// allocates. Its contents carry nothing from one step to the next (that is State's job).
+
+#include <array>
+
+#include "liftsim/rt_core/capacity.h"
+#include "liftsim/rt_core/spatial.h"
+
+namespace liftsim {
+
+struct Model;
+
+struct Workspace {
+  // Kinematics stage.
+  std::array<RigidTransform, kMaxCranes> X_WT{};  // boom tip pose in W (orientation = base)
+  std::array<Vec3, kMaxCranes> v_WT_W{};          // boom tip velocity in W
+  std::array<Vec3, kMaxPayloads> p_WA{};          // wire attachment point in W
+  std::array<Vec3, kMaxPayloads> v_WA_W{};
+  // Loads stage.
+  std::array<double, kMaxCranes> tension_N{};
+  std::array<Vec3, kMaxCranes> f_tip_W{};       // wire force on the boom tip, in W
+  std::array<Vec6, kMaxVessels> wrench_V{};     // total load on each vessel at V, in V
+  std::array<Vec3, kMaxPayloads> force_L_W{};   // total force on each payload at its CoG, in W
+  std::array<Vec3, kMaxPayloads> torque_L_L{};  // total torque about the CoG, in L
+  // Accelerations stage.
+  std::array<Vec6, kMaxVessels> a_WV_V{};
+  std::array<Vec3, kMaxPayloads> a_WL_W{};
+  std::array<Vec3, kMaxPayloads> alpha_WL_L{};
+};
+
+Workspace MakeWorkspace(const Model& model);
+
+}  // namespace liftsim

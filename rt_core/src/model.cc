@@ -1,0 +1,69 @@
+#include "liftsim/rt_core/model.h"
+
+#include <Eigen/LU>
+#include <sstream>
+
+#include "liftsim/rt_core/capacity.h"
+
+namespace liftsim {
+namespace {
+
+// M_RB at V's origin with the CoG at r = p_VG (linear first):
+//   [ m I3      -m [r]x             ]
+//   [ m [r]x    I_G - m [r]x [r]x   ]
+Mat6 RigidBodyMassAtOrigin(double mass_kg, const Vec3& p_VG, const Mat3& I_G) {
+  const Mat3 s = Skew(p_VG);
+  Mat6 m = Mat6::Zero();
+  m.topLeftCorner<3, 3>() = mass_kg * Mat3::Identity();
+  m.topRightCorner<3, 3>() = -mass_kg * s;
+  m.bottomLeftCorner<3, 3>() = mass_kg * s;
+  m.bottomRightCorner<3, 3>() = I_G - mass_kg * s * s;
+  return m;
+}
+
+}  // namespace
+
+std::string FinalizeModel(Model* model) {
+  std::ostringstream err;
+  if (!(model->dt_s > 0.0)) err << "dt_s must be positive; ";
+  if (static_cast<int>(model->vessels.size()) > kMaxVessels) {
+    err << "more than " << kMaxVessels << " vessels; ";
+  }
+  if (static_cast<int>(model->cranes.size()) > kMaxCranes) {
+    err << "more than " << kMaxCranes << " cranes; ";
+  }
+  if (static_cast<int>(model->payloads.size()) > kMaxPayloads) {
+    err << "more than " << kMaxPayloads << " payloads; ";
+  }
+  if (model->initial.cranes.size() != model->cranes.size()) {
+    err << "initial conditions must be given for every crane; ";
+  }
+  for (VesselModel& v : model->vessels) {
+    if (!(v.mass_kg > 0.0)) err << "vessel " << v.id << ": mass must be positive; ";
+    v.rigid_body_mass = RigidBodyMassAtOrigin(v.mass_kg, v.p_VG, v.I_G_V);
+    const Eigen::FullPivLU<Mat6> lu(v.rigid_body_mass + v.added_mass);
+    if (!lu.isInvertible()) {
+      err << "vessel " << v.id << ": mass matrix is singular; ";
+    } else {
+      v.total_mass_inverse = lu.inverse();
+    }
+  }
+  for (const CraneModel& c : model->cranes) {
+    if (c.vessel_index >= static_cast<int>(model->vessels.size())) {
+      err << "crane " << c.id << ": vessel index out of range; ";
+    }
+    if (c.payload_index >= static_cast<int>(model->payloads.size())) {
+      err << "crane " << c.id << ": payload index out of range; ";
+    }
+    if (!(c.wire.ea_N > 0.0)) err << "crane " << c.id << ": wire EA must be positive; ";
+    if (!(c.boom_length_m > 0.0)) err << "crane " << c.id << ": boom length must be positive; ";
+  }
+  for (const PayloadModel& p : model->payloads) {
+    if (!(p.mass_kg > 0.0)) err << "payload " << p.id << ": mass must be positive; ";
+  }
+  std::string s = err.str();
+  if (s.size() >= 2) s.resize(s.size() - 2);
+  return s;
+}
+
+}  // namespace liftsim

@@ -1,0 +1,39 @@
+#include "liftsim/rt_core/vessel_dynamics.h"
+
+#include <cmath>
+
+namespace liftsim {
+
+Vec6 RestoringWrench(const VesselModel& vessel, const RigidTransform& X_WV) noexcept {
+  const RollPitchYaw rpy = RollPitchYawFromQuat(X_WV.q_AB);
+  const double cy = std::cos(rpy.yaw_rad);
+  const double sy = std::sin(rpy.yaw_rad);
+  const Vec3& p = X_WV.p_AB;
+  Vec6 eta_H;
+  eta_H << cy * p.x() + sy * p.y(), -sy * p.x() + cy * p.y(), p.z(), rpy.roll_rad, rpy.pitch_rad,
+      rpy.yaw_rad;
+  const Vec6 g_H = -vessel.restoring * eta_H;
+  const auto rotate_H_to_W = [cy, sy](const Vec3& a) {
+    return Vec3(cy * a.x() - sy * a.y(), sy * a.x() + cy * a.y(), a.z());
+  };
+  const Quat q_VW = X_WV.q_AB.conjugate();
+  Vec6 w_V;
+  w_V.head<3>() = q_VW * rotate_H_to_W(g_H.head<3>());
+  w_V.tail<3>() = q_VW * rotate_H_to_W(g_H.tail<3>());
+  return w_V;
+}
+
+Vec6 VesselAcceleration(const VesselModel& vessel, const Vec6& V_WV_V,
+                        const Vec6& wrench_V) noexcept {
+  const Vec6 h = vessel.rigid_body_mass * V_WV_V;
+  const Vec3 v = V_WV_V.head<3>();
+  const Vec3 w = V_WV_V.tail<3>();
+  const Vec3 p = h.head<3>();
+  const Vec3 l = h.tail<3>();
+  Vec6 bias;
+  bias.head<3>() = w.cross(p);
+  bias.tail<3>() = w.cross(l) + v.cross(p);
+  return vessel.total_mass_inverse * (wrench_V - bias);
+}
+
+}  // namespace liftsim

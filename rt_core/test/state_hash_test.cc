@@ -1,0 +1,27 @@
+#include "liftsim/rt_core/state_hash.h"
+
+#include <gtest/gtest.h>
+
+namespace liftsim {
+namespace {
+
+TEST(StateHash, EveryFieldCounts) {
+  const State base;
+  const std::uint64_t h0 = StateHash(base);
+  State s = base;
+  EXPECT_EQ(StateHash(s), h0);
+  s.step = 1;
+  EXPECT_NE(StateHash(s), h0);
+  s = base;
+  s.vessels[3].V_WV_V(5) = 1e-300;
+  EXPECT_NE(StateHash(s), h0);
+  s = base;
+  s.cranes[2].monitor.was_slack = true;
+  EXPECT_NE(StateHash(s), h0);
+  s = base;
+  s.payloads[1].w_WL_L.z() = -0.0;  // a different bit pattern is a different state
+  EXPECT_NE(StateHash(s), h0);
+}
+
+}  // namespace
+}  // namespace liftsim

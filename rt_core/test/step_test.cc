@@ -1,0 +1,143 @@
+#include "liftsim/rt_core/step.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "liftsim/rt_core/state_hash.h"
+#include "liftsim/rt_core/wire.h"
+#include "test_models.h"
+
+namespace liftsim {
+namespace {
+
+struct Sim {
+  explicit Sim(Model m) : model(std::move(m)) {
+    EXPECT_EQ(FinalizeModel(&model), "");
+    state = MakeInitialState(model);
+    ws = MakeWorkspace(model);
+  }
+  void Run(int steps) {
+    for (int i = 0; i < steps; ++i)
+      Step(model, inputs, &state, &out, &ws);
+  }
+  Model model;
+  State state;
+  Inputs inputs;
+  Outputs out;
+  Workspace ws{};
+};
+
+TEST(Step, TimeIsStepTimesDt) {
+  Sim sim(testing::FixedCraneModel());
+  sim.Run(1234);
+  EXPECT_EQ(sim.out.step, 1234);
+  EXPECT_DOUBLE_EQ(sim.out.time_s, 1234 * sim.model.dt_s);
+}
+
+TEST(Step, HangingLoadOnFixedCraneStaysAtRest) {
+  Sim sim(testing::FixedCraneModel());
+  const Vec3 p0 = sim.state.payloads[0].X_WL.p_AB;
+  sim.Run(10000);
+  const double weight = 50e3 * sim.model.gravity_mps2;
+  EXPECT_NEAR(sim.out.cranes[0].tension_N, weight, 1e-6 * weight);
+  EXPECT_LT((sim.state.payloads[0].X_WL.p_AB - p0).norm(), 1e-6);
+  EXPECT_NEAR(sim.out.cranes[0].static_load_N, weight, 1e-9);
+}
+
+// Vertical bounce of the load on the elastic wire: omega = sqrt(k / m), k = EA / L0.
+TEST(Step, BounceFrequencyOnElasticWire) {
+  Sim sim(testing::FixedCraneModel());
+  sim.state.payloads[0].X_WL.p_AB.z() -= 0.005;
+  const double k = WireStiffness(sim.model.cranes[0].wire, 20.0);
+  const double expected_period = 2.0 * std::numbers::pi * std::sqrt(50e3 / k);
+  const double z_eq = sim.state.payloads[0].X_WL.p_AB.z() + 0.005;
+  std::vector<double> upward_crossings;
+  double prev = sim.state.payloads[0].X_WL.p_AB.z() - z_eq;
+  for (int i = 1; i <= 5000; ++i) {
+    sim.Run(1);
+    const double z = sim.state.payloads[0].X_WL.p_AB.z() - z_eq;
+    if (prev < 0.0 && z >= 0.0) {
+      upward_crossings.push_back((i - 1 + prev / (prev - z)) * sim.model.dt_s);
+    }
+    prev = z;
+  }
+  ASSERT_GE(upward_crossings.size(), 5u);
+  const double period =
+      (upward_crossings.back() - upward_crossings.front()) / (upward_crossings.size() - 1);
+  EXPECT_NEAR(period, expected_period, 0.005 * expected_period);
+}
+
+TEST(Step, CommandsMoveDrivesInTheirPhysicalDirections) {
+  Sim sim(testing::FixedCraneModel());
+  const double slew0 = sim.state.cranes[0].slew.position;
+  const double luff0 = sim.state.cranes[0].luff.position;
+  const double paid0 = sim.state.cranes[0].hoist.position;
+  sim.inputs.cranes[0] = {1.0, -1.0, 1.0, false};
+  sim.Run(2000);
+  EXPECT_GT(sim.state.cranes[0].slew.position, slew0);
+  EXPECT_LT(sim.state.cranes[0].luff.position, luff0);
+  EXPECT_LT(sim.state.cranes[0].hoist.position, paid0);  // hoisting up shortens the wire
+  EXPECT_DOUBLE_EQ(sim.out.cranes[0].command.slew, 1.0);
+  sim.inputs.cranes[0].emergency_stop = true;
+  sim.Run(1);
+  EXPECT_EQ(sim.state.cranes[0].slew.speed, 0.0);
+  EXPECT_EQ(sim.state.cranes[0].luff.speed, 0.0);
+  EXPECT_EQ(sim.state.cranes[0].hoist.speed, 0.0);
+}
+
+TEST(Step, FloatingVesselStartsInEquilibriumWithItsLoad) {
+  Sim sim(testing::FloatingCraneModel());
+  const State s0 = sim.state;
+  sim.Run(20000);
+  EXPECT_LT((sim.state.vessels[0].X_WV.p_AB - s0.vessels[0].X_WV.p_AB).norm(), 1e-4);
+  EXPECT_LT(sim.state.vessels[0].X_WV.q_AB.angularDistance(s0.vessels[0].X_WV.q_AB), 1e-5);
+  EXPECT_LT((sim.state.payloads[0].X_WL.p_AB - s0.payloads[0].X_WL.p_AB).norm(), 1e-3);
+}
+
+// Undamped heave of the box vessel alone: T = 2 pi sqrt((m + A33) / C33).
+TEST(Step, UndampedHeavePeriodOfBoxVessel) {
+  Model m;
+  BoxVesselSpec spec = testing::OsvSpec();
+  spec.damping_ratio.setZero();
+  m.vessels.push_back(MakeBoxVessel(spec, 1025.0, 9.80665));
+  Sim sim(m);
+  const VesselModel& v = sim.model.vessels[0];
+  const double expected =
+      2.0 * std::numbers::pi * std::sqrt((v.mass_kg + v.added_mass(2, 2)) / v.restoring(2, 2));
+  sim.state.vessels[0].X_WV.p_AB.z() = 0.5;
+  std::vector<double> downward_crossings;
+  double prev = 0.5;
+  for (int i = 1; i <= 60000; ++i) {
+    sim.Run(1);
+    const double z = sim.state.vessels[0].X_WV.p_AB.z();
+    if (prev > 0.0 && z <= 0.0) downward_crossings.push_back((i - 1 + prev / (prev - z)) * 1e-3);
+    prev = z;
+  }
+  ASSERT_GE(downward_crossings.size(), 3u);
+  const double period =
+      (downward_crossings.back() - downward_crossings.front()) / (downward_crossings.size() - 1);
+  EXPECT_NEAR(period, expected, 0.005 * expected);
+}
+
+TEST(Step, BitIdenticalForTheSameInputs) {
+  auto run = [] {
+    Sim sim(testing::FloatingCraneModel());
+    for (int i = 0; i < 3000; ++i) {
+      sim.inputs.cranes[0].slew = std::sin(i * 1e-3);
+      sim.inputs.cranes[0].hoist = (i / 500) % 2 == 0 ? 0.5 : -0.5;
+      sim.Run(1);
+    }
+    return sim.state;
+  };
+  const State a = run();
+  const State b = run();
+  EXPECT_EQ(StateHash(a), StateHash(b));
+  EXPECT_EQ(a.payloads[0].X_WL.p_AB, b.payloads[0].X_WL.p_AB);
+  EXPECT_NE(StateHash(a), StateHash(Sim(testing::FloatingCraneModel()).state));
+}
+
+}  // namespace
+}  // namespace liftsim
