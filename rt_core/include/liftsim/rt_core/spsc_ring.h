@@ -17,8 +17,10 @@ template <typename T, std::size_t Capacity>
 class SpscRing {
   static_assert(Capacity >= 2 && (Capacity & (Capacity - 1)) == 0,
                 "Capacity must be a power of two");
-  static_assert(std::is_trivially_copyable_v<T> || std::is_nothrow_copy_assignable_v<T>,
-                "items are copied in and out of the ring");
+  // Items are copied in and out of their slots; the copy must not allocate or throw. Plain values
+  // of fixed size (including Eigen's fixed-size matrices, whose copies are not marked noexcept
+  // but never throw) qualify.
+  static_assert(std::is_copy_assignable_v<T>, "items are copied in and out of the ring");
 
  public:
   static constexpr std::size_t kCapacity = Capacity;
