@@ -1,9 +1,14 @@
 #include "liftsim/rt_core/executive.h"
 
+#include <pthread.h>
 #include <sched.h>
+#include <sys/mman.h>
 #include <time.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 
 #include "liftsim/rt_core/step.h"
 
@@ -86,8 +91,40 @@ void Executive::PublishToSinks(const Snapshot& snapshot) noexcept {
   }
 }
 
+// Before the loop starts (allocation is still allowed here): real-time scheduling, locked memory
+// and a pinned CPU where the system permits them.
+void Executive::SetUpRealtimeThread() {
+  if (config_.mode != RunMode::kRealtime || config_.fifo_priority <= 0) {
+    scheduling_ = "SCHED_OTHER (not requested)";
+    return;
+  }
+  sched_param param{};
+  param.sched_priority = config_.fifo_priority;
+  const int sched_err = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
+  scheduling_ = sched_err == 0 ? "SCHED_FIFO " + std::to_string(config_.fifo_priority)
+                               : std::string("SCHED_OTHER (SCHED_FIFO not permitted: ") +
+                                     std::strerror(sched_err) + ")";
+  scheduling_ += mlockall(MCL_CURRENT | MCL_FUTURE) == 0
+                     ? ", memory locked"
+                     : std::string(", memory not locked (") + std::strerror(errno) + ")";
+  const long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+  if (cpus > 1) {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    CPU_SET(static_cast<int>(cpus - 1), &set);
+    const int aff_err = pthread_setaffinity_np(pthread_self(), sizeof set, &set);
+    scheduling_ += aff_err == 0 ? ", pinned to CPU " + std::to_string(cpus - 1)
+                                : std::string(", not pinned (") + std::strerror(aff_err) + ")";
+  }
+}
+
 // The loop: wake at t0 + n * dt (realtime) -> poll inputs -> Step -> publish.
 void Executive::Run() noexcept {
+  try {
+    SetUpRealtimeThread();
+  } catch (...) {
+    scheduling_ = "unknown";
+  }
   const auto period_ns = static_cast<std::int64_t>(std::llround(model_.dt_s * 1e9));
   CalcOutputs(model_, state_, inputs_, &outputs_, &workspace_);
   snapshot_.outputs = outputs_;
@@ -140,6 +177,7 @@ ExecutiveReport Executive::Report() const {
   r.dropped_snapshots = dropped_;
   r.step_cost = step_cost_hist_.Stats();
   r.wakeup_latency = wakeup_hist_.Stats();
+  r.scheduling = scheduling_;
   return r;
 }
 

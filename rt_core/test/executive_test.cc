@@ -79,6 +79,8 @@ TEST(Executive, RealtimeModeIsPacedAndDropsForSlowSinks) {
   EXPECT_GE(r.wall_time_s, 300 * model.dt_s * 0.999);
   EXPECT_EQ(r.dropped_snapshots, 301 - 16);
   EXPECT_EQ(r.wakeup_latency.count, 300);
+  // Whatever the system permitted, the report says what the loop thread got.
+  EXPECT_NE(r.scheduling.find("SCHED_"), std::string::npos) << r.scheduling;
 }
 
 TEST(Executive, RequestStopEndsAnUnboundedRun) {

@@ -51,6 +51,9 @@ class OutputSink {
 struct ExecutiveConfig {
   RunMode mode = RunMode::kRealtime;
   std::int64_t max_steps = -1;  // stop after this many steps; -1 runs until RequestStop()
+  // Realtime mode: try SCHED_FIFO at this priority (0: do not try), lock memory (mlockall) and
+  // pin the loop thread to the last CPU. What is not permitted is reported and the run goes on.
+  int fifo_priority = 80;
 };
 
 struct ExecutiveReport {
@@ -61,6 +64,7 @@ struct ExecutiveReport {
   std::int64_t dropped_snapshots = 0;  // sink refusals in realtime mode
   LatencyStats step_cost;              // of Step() alone [ns]
   LatencyStats wakeup_latency;         // realtime mode: actual minus planned wake-up [ns]
+  std::string scheduling;              // what the loop thread got, e.g. "SCHED_FIFO 80, ..."
 };
 
 class Executive {
@@ -94,6 +98,7 @@ class Executive {
     bool lossless;
   };
   void Run() noexcept;
+  void SetUpRealtimeThread();
   void PublishToSinks(const Snapshot& snapshot) noexcept;
 
   const Model& model_;
@@ -113,6 +118,7 @@ class Executive {
   std::atomic<std::int64_t> overruns_{0};
   std::int64_t dropped_ = 0;
   double wall_time_s_ = 0.0;
+  std::string scheduling_;
   std::thread thread_;
 };
 
