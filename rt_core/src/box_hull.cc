@@ -25,8 +25,8 @@ VesselModel MakeBoxVessel(const BoxVesselSpec& spec, double rho, double g) {
   const double bm_t = b * b / (12.0 * t);
   const double bm_l = l * l / (12.0 * t);
   const double kg = t + spec.p_VG.z();
-  const double gm_t = kb + bm_t - kg;
-  const double gm_l = kb + bm_l - kg;
+  const double gm_t = spec.gm_t_m > 0.0 ? spec.gm_t_m : kb + bm_t - kg;
+  const double gm_l = spec.gm_l_m > 0.0 ? spec.gm_l_m : kb + bm_l - kg;
   v.restoring(2, 2) = rho * g * l * b;
   v.restoring(3, 3) = rho * g * volume * gm_t;
   v.restoring(4, 4) = rho * g * volume * gm_l;

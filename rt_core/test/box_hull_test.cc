@@ -32,6 +32,16 @@ TEST(BoxHull, HydrostaticsFromMainDimensions) {
   EXPECT_NEAR(v.added_mass(2, 2), rho * std::numbers::pi * 19.2 * 19.2 * 82.8 / 8.0, 1e-6);
 }
 
+TEST(BoxHull, GivenMetacentricHeightsOverrideTheBoxValues) {
+  BoxVesselSpec spec = Osv();
+  spec.gm_t_m = 2.144;
+  spec.gm_l_m = 103.6;
+  const VesselModel v = MakeBoxVessel(spec, 1025.0, 9.81);
+  const double volume = 82.8 * 19.2 * 6.0;
+  EXPECT_NEAR(v.restoring(3, 3), 1025.0 * 9.81 * volume * 2.144, 1e-3);
+  EXPECT_NEAR(v.restoring(4, 4), 1025.0 * 9.81 * volume * 103.6, 1e-1);
+}
+
 TEST(BoxHull, DampingIsTheRequestedFractionOfCritical) {
   const VesselModel v = MakeBoxVessel(Osv(), 1025.0, 9.81);
   const double m33 = v.mass_kg + v.added_mass(2, 2);

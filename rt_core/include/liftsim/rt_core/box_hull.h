@@ -14,6 +14,10 @@ struct BoxVesselSpec {
   Vec3 radii_of_gyration_m = Vec3::Zero();  // kxx, kyy, kzz about G
   Vec6 damping_ratio = Vec6::Zero();        // fraction of critical per DOF (see MakeBoxVessel)
   Vec3 mooring_stiffness = Vec3::Zero();    // surge [N/m], sway [N/m], yaw [N m/rad]
+  // Metacentric heights of the real hull when known (a ship's waterplane is not a rectangle, so
+  // the box formulas below can be far off); 0 uses the box values.
+  double gm_t_m = 0.0;
+  double gm_l_m = 0.0;
 };
 
 // A box vessel with linear hydrostatics, constant added mass and linear damping.

@@ -1,0 +1,21 @@
+# Invalid: values of the wrong type.
+liftsim_scenario: 1
+name: wrong_type
+vessels:
+  - id: barge
+    hull: box
+    cog_m: 1.3
+    radii_of_gyration_m: [10, ten, 20]
+cranes:
+  - id: yard
+    base: {position_m: [0, 0]}
+    boom_foot_m: [1, 0, 2]
+    boom_length_m: thirty
+    slew: {initial_deg: 0, max_speed_degps: 5, max_accel_degps2: 5}
+    luff: {initial_deg: 45, min_deg: 10, max_deg: 80, max_speed_degps: 2, max_accel_degps2: 2}
+    hoist: {initial_paid_out_m: 10, min_paid_out_m: 1, max_paid_out_m: 50, max_speed_mps: 0.5, max_accel_mps2: 0.5}
+    wire: {ea_N: 1.0e8}
+payloads:
+  - id: box1
+    shape: {type: box, size_m: [2, 2, 2]}
+    mass_kg: "5000"

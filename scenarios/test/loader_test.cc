@@ -1,0 +1,745 @@
+#include "liftsim/scenarios/loader.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <numbers>
+#include <string>
+
+#include "liftsim/rt_core/capacity.h"
+
+namespace liftsim::scenarios {
+namespace {
+
+using ::testing::HasSubstr;
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+std::string ScenarioPath(const std::string& name) {
+  return std::string(LIFTSIM_SCENARIOS_DIR) + "/" + name;
+}
+std::string DataPath(const std::string& name) {
+  return ScenarioPath("test/data/" + name);
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// 1-based line and column of the first occurrence of `needle` in `text`.
+int LineOf(const std::string& text, const std::string& needle) {
+  const std::size_t pos = text.find(needle);
+  if (pos == std::string::npos) {
+    ADD_FAILURE() << "'" << needle << "' not in the text";
+    return -1;
+  }
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
+}
+int ColumnOf(const std::string& text, const std::string& needle) {
+  const std::size_t pos = text.find(needle);
+  if (pos == std::string::npos) return -1;
+  const std::size_t line_start = text.rfind('\n', pos);
+  return static_cast<int>(pos - (line_start == std::string::npos ? 0 : line_start + 1)) + 1;
+}
+
+// The error with `key`, or nullptr (the test then fails with all errors listed).
+const ScenarioError* Find(const LoadResult& r, const std::string& key) {
+  for (const ScenarioError& e : r.errors) {
+    if (e.key == key) return &e;
+  }
+  ADD_FAILURE() << "no error with key '" << key << "' among:\n" << FormatErrors(r.errors);
+  return nullptr;
+}
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t pos = text.find(from);
+  if (pos == std::string::npos) {
+    ADD_FAILURE() << "'" << from << "' not in the text";
+    return text;
+  }
+  return text.replace(pos, from.size(), to);
+}
+
+// A valid scenario: one vessel, one crane on it, one payload outboard.
+const std::string kValid = R"(liftsim_scenario: 1
+name: test_lift
+vessels:
+  - id: barge
+    hull: {type: box, length_m: 80, beam_m: 20, draft_m: 5, depth_m: 8}
+    cog_m: [0, 0, 0]
+    radii_of_gyration_m: [7, 20, 20]
+cranes:
+  - id: main
+    vessel: barge
+    base: {position_m: [-30, -5, 3]}
+    boom_foot_m: [1, 0, 2]
+    boom_length_m: 20
+    slew: {initial_deg: -90, max_speed_degps: 5, max_accel_degps2: 4}
+    luff: {initial_deg: 45, min_deg: 10, max_deg: 80, max_speed_degps: 2, max_accel_degps2: 1}
+    hoist: {initial_paid_out_m: 10, min_paid_out_m: 1, max_paid_out_m: 50, max_speed_mps: 0.5, max_accel_mps2: 0.25}
+    wire: {ea_N: 1.0e8}
+    payload: box1
+payloads:
+  - id: box1
+    shape: {type: box, size_m: [2, 3, 4]}
+    mass_kg: 5000
+)";
+
+LoadResult Load(const std::string& text) {
+  return LoadScenarioText(text, "test.yaml");
+}
+
+// --- the shipped scenario ----------------------------------------------------------------------
+
+TEST(LoaderTest, ShippedScenarioLoadsWithDocumentedValues) {
+  const std::string path = ScenarioPath("osv_lift_in_air.yaml");
+  const LoadResult r = LoadScenarioFile(path);
+  ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
+  EXPECT_TRUE(r.errors.empty());
+  const Scenario& s = *r.scenario;
+  EXPECT_EQ(s.path, path);
+  EXPECT_EQ(s.text, ReadFile(path));
+  EXPECT_THAT(s.description, HasSubstr("OSV"));
+
+  const Model& m = s.model;
+  EXPECT_EQ(m.name, "osv_lift_in_air");
+  EXPECT_DOUBLE_EQ(m.dt_s, 0.001);
+  EXPECT_DOUBLE_EQ(m.gravity_mps2, 9.80665);
+  EXPECT_DOUBLE_EQ(m.water_density_kgpm3, 1025.0);
+
+  ASSERT_EQ(m.vessels.size(), 1u);
+  const VesselModel& v = m.vessels[0];
+  EXPECT_EQ(v.id, "osv");
+  EXPECT_DOUBLE_EQ(v.hull.length_m, 82.8);
+  EXPECT_DOUBLE_EQ(v.hull.beam_m, 19.2);
+  EXPECT_DOUBLE_EQ(v.hull.draft_m, 6.0);
+  EXPECT_DOUBLE_EQ(v.hull.depth_m, 8.0);
+  const double mass = 1025.0 * 82.8 * 19.2 * 6.0;  // rho L B T
+  EXPECT_NEAR(v.mass_kg, mass, 1e-9 * mass);
+  EXPECT_TRUE(v.p_VG.isApprox(Vec3(0.0, 0.0, 1.3)));
+  EXPECT_NEAR(v.I_G_V(0, 0), mass * 6.72 * 6.72, 1e-9 * mass * 6.72 * 6.72);
+  EXPECT_NEAR(v.I_G_V(1, 1), mass * 20.7 * 20.7, 1e-9 * mass * 20.7 * 20.7);
+  EXPECT_NEAR(v.I_G_V(2, 2), mass * 20.7 * 20.7, 1e-9 * mass * 20.7 * 20.7);
+  // The mooring gives surge, sway and yaw natural periods of about 100 s, as the file says.
+  for (const int i : {0, 1, 5}) {
+    const double inertia = v.rigid_body_mass(i, i) + v.added_mass(i, i);
+    ASSERT_GT(v.restoring(i, i), 0.0) << "DOF " << i;
+    const double period = 2 * std::numbers::pi * std::sqrt(inertia / v.restoring(i, i));
+    EXPECT_NEAR(period, 100.0, 5.0) << "DOF " << i;
+  }
+
+  ASSERT_EQ(m.cranes.size(), 1u);
+  const CraneModel& c = m.cranes[0];
+  EXPECT_EQ(c.id, "main");
+  EXPECT_EQ(c.vessel_index, 0);
+  EXPECT_EQ(c.payload_index, 0);
+  EXPECT_TRUE(c.X_VC.p_AB.isApprox(Vec3(-30.0, -6.5, 2.0)));
+  EXPECT_NEAR(c.X_VC.q_AB.angularDistance(Quat::Identity()), 0.0, 1e-12);
+  EXPECT_TRUE(c.p_CF.isApprox(Vec3(1.5, 0.0, 4.0)));
+  EXPECT_DOUBLE_EQ(c.boom_length_m, 30.0);
+  EXPECT_FALSE(c.slew.limited);
+  EXPECT_DOUBLE_EQ(c.slew.max_speed, 6 * kDeg);
+  EXPECT_DOUBLE_EQ(c.slew.max_accel, 3 * kDeg);
+  EXPECT_TRUE(c.luff.limited);
+  EXPECT_DOUBLE_EQ(c.luff.min, 10 * kDeg);
+  EXPECT_DOUBLE_EQ(c.luff.max, 80 * kDeg);
+  EXPECT_DOUBLE_EQ(c.luff.max_speed, 3 * kDeg);
+  EXPECT_TRUE(c.hoist.limited);
+  EXPECT_DOUBLE_EQ(c.hoist.min, 2.0);
+  EXPECT_DOUBLE_EQ(c.hoist.max, 200.0);
+  EXPECT_DOUBLE_EQ(c.hoist.max_speed, 0.5);
+  EXPECT_DOUBLE_EQ(c.hoist.max_accel, 0.5);
+  EXPECT_DOUBLE_EQ(c.wire.ea_N, 2.6e8);
+  EXPECT_DOUBLE_EQ(c.wire.ca_Ns, 0.02 * 2.6e8);  // the documented default
+
+  ASSERT_EQ(m.initial.cranes.size(), 1u);
+  EXPECT_DOUBLE_EQ(m.initial.cranes[0].slew_rad, -90 * kDeg);
+  EXPECT_DOUBLE_EQ(m.initial.cranes[0].luff_rad, 70 * kDeg);
+  EXPECT_DOUBLE_EQ(m.initial.cranes[0].paid_out_m, 20.0);
+
+  ASSERT_EQ(m.payloads.size(), 1u);
+  const PayloadModel& p = m.payloads[0];
+  EXPECT_EQ(p.id, "box1");
+  EXPECT_DOUBLE_EQ(p.mass_kg, 50000.0);
+  EXPECT_TRUE(p.size_m.isApprox(Vec3(4.0, 4.0, 2.0)));
+  EXPECT_TRUE(p.p_LA.isApprox(Vec3(0.0, 0.0, 1.0)));
+  EXPECT_NEAR(p.I_L(0, 0), 50000.0 * (16.0 + 4.0) / 12.0, 1e-6);
+}
+
+TEST(LoaderTest, EveryScenarioOfTheLibraryLoads) {
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(LIFTSIM_SCENARIOS_DIR)) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++count;
+    const LoadResult r = LoadScenarioFile(entry.path().string());
+    EXPECT_TRUE(r.ok()) << FormatErrors(r.errors);
+  }
+  EXPECT_GE(count, 1);
+}
+
+TEST(LoaderTest, DocumentedExampleLoads) {
+  const std::string doc = ReadFile(std::string(LIFTSIM_SCENARIOS_DIR) + "/../docs/scenarios.md");
+  const std::size_t begin = doc.find("```yaml\n");
+  ASSERT_NE(begin, std::string::npos);
+  const std::size_t end = doc.find("```", begin + 8);
+  ASSERT_NE(end, std::string::npos);
+  const LoadResult r = Load(doc.substr(begin + 8, end - begin - 8));
+  EXPECT_TRUE(r.ok()) << FormatErrors(r.errors);
+}
+
+// --- model values ------------------------------------------------------------------------------
+
+TEST(LoaderTest, ValidTextGivesModelWithDefaults) {
+  const LoadResult r = Load(kValid);
+  ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
+  const Model& m = r.scenario->model;
+  EXPECT_EQ(r.scenario->path, "test.yaml");
+  EXPECT_EQ(r.scenario->text, kValid);
+  EXPECT_EQ(r.scenario->description, "");
+  // simulation and environment left out: defaults.
+  EXPECT_DOUBLE_EQ(m.dt_s, 0.001);
+  EXPECT_DOUBLE_EQ(m.gravity_mps2, 9.80665);
+  EXPECT_DOUBLE_EQ(m.water_density_kgpm3, 1025.0);
+  // Vessel without mooring: free drift (no restoring in surge, sway, yaw).
+  EXPECT_DOUBLE_EQ(m.vessels[0].restoring(0, 0), 0.0);
+  EXPECT_DOUBLE_EQ(m.vessels[0].restoring(5, 5), 0.0);
+  EXPECT_NEAR(m.vessels[0].mass_kg, 1025.0 * 80 * 20 * 5, 1e-6);
+  // Base without yaw_deg: yaw 0.
+  EXPECT_NEAR(m.cranes[0].X_VC.q_AB.angularDistance(Quat::Identity()), 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(m.cranes[0].wire.ca_Ns, 0.02 * 1.0e8);
+  EXPECT_DOUBLE_EQ(m.cranes[0].luff.max_accel, 1 * kDeg);
+  EXPECT_DOUBLE_EQ(m.cranes[0].hoist.max_accel, 0.25);
+  // Attachment left out: top centre.
+  EXPECT_TRUE(m.payloads[0].p_LA.isApprox(Vec3(0.0, 0.0, 2.0)));
+}
+
+TEST(LoaderTest, OptionalKeysAreRead) {
+  std::string text = Replace(kValid, "name: test_lift\n",
+                             "name: test_lift\ndescription: a test\n"
+                             "simulation: {dt_s: 0.002, gravity_mps2: 9.81}\n"
+                             "environment: {water_density_kgpm3: 1000}\n");
+  text = Replace(text, "base: {position_m: [-30, -5, 3]}",
+                 "base: {position_m: [-30, -5, 3], yaw_deg: 90}");
+  // Base turned 90 deg: slew -180 deg points the boom to starboard, outboard.
+  text = Replace(text, "slew: {initial_deg: -90,",
+                 "slew: {min_deg: -180, max_deg: 0, initial_deg: -180,");
+  text = Replace(text, "wire: {ea_N: 1.0e8}", "wire: {ea_N: 1.0e8, ca_Ns: 0}");
+  text = Replace(text, "    radii_of_gyration_m: [7, 20, 20]\n",
+                 "    radii_of_gyration_m: [7, 20, 20]\n"
+                 "    damping_ratio: [0.1, 0.1, 0.1, 0.1, 0.1, 0.1]\n"
+                 "    mooring: {surge_Npm: 1.0e4, sway_Npm: 2.0e4, yaw_Nmprad: 3.0e7}\n");
+  text = Replace(text, "    mass_kg: 5000\n", "    mass_kg: 5000\n    attachment_m: [0, 0, 5]\n");
+  const LoadResult r = Load(text);
+  ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
+  const Model& m = r.scenario->model;
+  EXPECT_EQ(r.scenario->description, "a test");
+  EXPECT_DOUBLE_EQ(m.dt_s, 0.002);
+  EXPECT_DOUBLE_EQ(m.gravity_mps2, 9.81);
+  EXPECT_DOUBLE_EQ(m.water_density_kgpm3, 1000.0);
+  EXPECT_NEAR(m.vessels[0].mass_kg, 1000.0 * 80 * 20 * 5, 1e-6);
+  EXPECT_DOUBLE_EQ(m.vessels[0].restoring(0, 0), 1.0e4);
+  EXPECT_DOUBLE_EQ(m.vessels[0].restoring(1, 1), 2.0e4);
+  EXPECT_DOUBLE_EQ(m.vessels[0].restoring(5, 5), 3.0e7);
+  const Vec3 x_V = m.cranes[0].X_VC.q_AB * Vec3::UnitX();  // yaw 90 deg: C's x is V's y
+  EXPECT_TRUE(x_V.isApprox(Vec3::UnitY(), 1e-12)) << x_V.transpose();
+  EXPECT_TRUE(m.cranes[0].slew.limited);
+  EXPECT_DOUBLE_EQ(m.cranes[0].slew.min, -180 * kDeg);
+  EXPECT_DOUBLE_EQ(m.cranes[0].slew.max, 0.0);
+  EXPECT_DOUBLE_EQ(m.cranes[0].wire.ca_Ns, 0.0);
+  EXPECT_TRUE(m.payloads[0].p_LA.isApprox(Vec3(0.0, 0.0, 5.0)));
+}
+
+TEST(LoaderTest, FixedCraneHasNoVesselAndPayloadIsOptional) {
+  std::string text = Replace(kValid, "    vessel: barge\n", "");
+  text = Replace(text, "    payload: box1\n", "");
+  const LoadResult r = Load(text);
+  ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
+  EXPECT_EQ(r.scenario->model.cranes[0].vessel_index, -1);
+  EXPECT_EQ(r.scenario->model.cranes[0].payload_index, -1);
+}
+
+TEST(LoaderTest, IndicesFollowListOrder) {
+  std::string text = Replace(kValid, "payloads:\n",
+                             "payloads:\n  - id: spare\n    shape: {type: box, size_m: [1, 1, 1]}\n"
+                             "    mass_kg: 100\n");
+  text = Replace(text, "vessels:\n",
+                 "vessels:\n  - id: tug\n    hull: {type: box, length_m: 30, beam_m: 10, "
+                 "draft_m: 3, depth_m: 5}\n    cog_m: [0, 0, 0]\n"
+                 "    radii_of_gyration_m: [3, 8, 8]\n");
+  const LoadResult r = Load(text);
+  ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
+  EXPECT_EQ(r.scenario->model.cranes[0].vessel_index, 1);
+  EXPECT_EQ(r.scenario->model.cranes[0].payload_index, 1);
+  EXPECT_EQ(r.scenario->model.vessels[1].id, "barge");
+  EXPECT_EQ(r.scenario->model.payloads[1].id, "box1");
+}
+
+// --- errors: each kind, with file, 1-based line and dotted key -----------------------------------
+
+TEST(LoaderTest, YamlSyntaxErrorHasOneBasedPosition) {
+  const std::string path = DataPath("syntax_error.yaml");
+  const std::string text = ReadFile(path);
+  const LoadResult r = LoadScenarioFile(path);
+  EXPECT_FALSE(r.ok());
+  ASSERT_EQ(r.errors.size(), 1u) << FormatErrors(r.errors);
+  const ScenarioError& e = r.errors[0];
+  EXPECT_EQ(e.file, path);
+  EXPECT_EQ(e.line, LineOf(text, "base: {position_m: [0, 0, 0}"));
+  EXPECT_EQ(e.column, ColumnOf(text, "}\n    boom_length_m"));  // where yaml-cpp sees it
+  EXPECT_EQ(e.key, "");
+  EXPECT_THAT(e.message, HasSubstr("YAML syntax error"));
+}
+
+TEST(LoaderTest, TabIndentationIsASyntaxError) {
+  const LoadResult r = Load("liftsim_scenario: 1\nname: x\n\tcranes: []\n");
+  ASSERT_EQ(r.errors.size(), 1u) << FormatErrors(r.errors);
+  EXPECT_EQ(r.errors[0].line, 3);
+  EXPECT_THAT(r.errors[0].message, HasSubstr("tab"));
+}
+
+TEST(LoaderTest, UnknownKeySuggestsClosestKnownKey) {
+  const std::string path = DataPath("unknown_key.yaml");
+  const std::string text = ReadFile(path);
+  const LoadResult r = LoadScenarioFile(path);
+  EXPECT_FALSE(r.ok());
+  const ScenarioError* typo = Find(r, "cranes[0].boom_lenght_m");
+  ASSERT_NE(typo, nullptr);
+  EXPECT_EQ(typo->file, path);
+  EXPECT_EQ(typo->line, LineOf(text, "boom_lenght_m: 20"));
+  EXPECT_EQ(typo->column, 5);
+  EXPECT_THAT(typo->message, HasSubstr("unknown key 'boom_lenght_m'"));
+  EXPECT_THAT(typo->message, HasSubstr("did you mean 'boom_length_m'?"));
+  // The misspelt key leaves the real one missing: reported at the crane's mapping.
+  const ScenarioError* missing = Find(r, "cranes[0].boom_length_m");
+  ASSERT_NE(missing, nullptr);
+  EXPECT_EQ(missing->line, LineOf(text, "- id: yard"));
+  EXPECT_THAT(missing->message, HasSubstr("missing required key 'boom_length_m'"));
+  // Nothing close to 'colour': the known keys are listed instead.
+  const ScenarioError* colour = Find(r, "colour");
+  ASSERT_NE(colour, nullptr);
+  EXPECT_EQ(colour->line, LineOf(text, "colour: red"));
+  EXPECT_THAT(colour->message, HasSubstr("expected one of: liftsim_scenario, name"));
+  EXPECT_EQ(r.errors.size(), 3u) << FormatErrors(r.errors);
+}
+
+TEST(LoaderTest, UnitLessKeySuggestsKeyWithUnit) {
+  const LoadResult r = Load(Replace(kValid, "boom_length_m: 20", "boom_length: 20"));
+  const ScenarioError* e = Find(r, "cranes[0].boom_length");
+  ASSERT_NE(e, nullptr);
+  EXPECT_THAT(e->message, HasSubstr("did you mean 'boom_length_m'?"));
+  const LoadResult r2 =
+      Load(Replace(kValid, "name: test_lift\n", "name: test_lift\nsimulation: {dt: 0.01}\n"));
+  const ScenarioError* e2 = Find(r2, "simulation.dt");
+  ASSERT_NE(e2, nullptr);
+  EXPECT_THAT(e2->message, HasSubstr("did you mean 'dt_s'?"));
+}
+
+TEST(LoaderTest, WrongTypesAreReported) {
+  const std::string path = DataPath("wrong_type.yaml");
+  const std::string text = ReadFile(path);
+  const LoadResult r = LoadScenarioFile(path);
+  EXPECT_FALSE(r.ok());
+  struct Expected {
+    const char* key;
+    const char* line_text;
+    const char* message;
+  };
+  const Expected expected[] = {
+      {"vessels[0].hull", "hull: box", "expected a mapping"},
+      {"vessels[0].cog_m", "cog_m: 1.3", "expected a list of 3 numbers, got '1.3'"},
+      {"vessels[0].radii_of_gyration_m[1]", "ten", "expected a finite number, got 'ten'"},
+      {"cranes[0].base.position_m", "position_m: [0, 0]",
+       "expected a list of 3 numbers, got 2 items"},
+      {"cranes[0].boom_length_m", "thirty", "expected a finite number, got 'thirty'"},
+      {"payloads[0].mass_kg", "\"5000\"", "numbers are written without quotes"},
+  };
+  for (const Expected& x : expected) {
+    const ScenarioError* e = Find(r, x.key);
+    if (e == nullptr) continue;
+    EXPECT_EQ(e->file, path);
+    EXPECT_EQ(e->line, LineOf(text, x.line_text)) << x.key;
+    EXPECT_THAT(e->message, HasSubstr(x.message)) << x.key;
+  }
+  EXPECT_EQ(r.errors.size(), std::size(expected)) << FormatErrors(r.errors);
+  // The value's column for scalars: 'thirty' starts at column 20.
+  EXPECT_EQ(Find(r, "cranes[0].boom_length_m")->column, ColumnOf(text, "thirty"));
+}
+
+TEST(LoaderTest, NonFiniteAndOddNumbersAreRejected) {
+  for (const char* bad : {".inf", ".nan", "nan", "inf", "0x10", "1_000", "1e400", "20m", "true"}) {
+    const LoadResult r =
+        Load(Replace(kValid, "boom_length_m: 20", std::string("boom_length_m: ") + bad));
+    const ScenarioError* e = Find(r, "cranes[0].boom_length_m");
+    ASSERT_NE(e, nullptr) << bad;
+    EXPECT_THAT(e->message, HasSubstr("expected a finite number")) << bad;
+  }
+  for (const char* good : {"+20", "20.", "2e1", "2.0E+1", "!!float 20"}) {
+    const LoadResult r =
+        Load(Replace(kValid, "boom_length_m: 20", std::string("boom_length_m: ") + good));
+    ASSERT_TRUE(r.ok()) << good << "\n" << FormatErrors(r.errors);
+    EXPECT_DOUBLE_EQ(r.scenario->model.cranes[0].boom_length_m, 20.0) << good;
+  }
+}
+
+TEST(LoaderTest, MissingRequiredKeysAreReportedAtTheirMapping) {
+  const std::string path = DataPath("missing_key.yaml");
+  const std::string text = ReadFile(path);
+  const LoadResult r = LoadScenarioFile(path);
+  EXPECT_FALSE(r.ok());
+  const ScenarioError* name = Find(r, "name");
+  ASSERT_NE(name, nullptr);
+  EXPECT_EQ(name->line, LineOf(text, "liftsim_scenario: 1"));
+  EXPECT_EQ(name->column, 1);
+  const ScenarioError* hoist = Find(r, "cranes[0].hoist");
+  ASSERT_NE(hoist, nullptr);
+  EXPECT_EQ(hoist->line, LineOf(text, "- id: yard"));
+  EXPECT_THAT(hoist->message, HasSubstr("missing required key 'hoist'"));
+  const ScenarioError* max_deg = Find(r, "cranes[0].luff.max_deg");
+  ASSERT_NE(max_deg, nullptr);
+  EXPECT_EQ(max_deg->line, LineOf(text, "luff:"));
+  EXPECT_EQ(max_deg->column, ColumnOf(text, "{initial_deg: 45"));
+  const ScenarioError* ea = Find(r, "cranes[0].wire.ea_N");
+  ASSERT_NE(ea, nullptr);
+  EXPECT_EQ(ea->line, LineOf(text, "wire:"));
+  EXPECT_EQ(r.errors.size(), 4u) << FormatErrors(r.errors);
+}
+
+TEST(LoaderTest, MissingVersionAndCranes) {
+  const LoadResult r = Load("name: x\n");
+  const ScenarioError* v = Find(r, "liftsim_scenario");
+  ASSERT_NE(v, nullptr);
+  EXPECT_THAT(v->message, HasSubstr("liftsim_scenario: 1"));
+  EXPECT_NE(Find(r, "cranes"), nullptr);
+  EXPECT_EQ(r.errors.size(), 2u) << FormatErrors(r.errors);
+}
+
+TEST(LoaderTest, UnsupportedVersion) {
+  const LoadResult r = Load(Replace(kValid, "liftsim_scenario: 1", "liftsim_scenario: 2"));
+  const ScenarioError* v = Find(r, "liftsim_scenario");
+  ASSERT_NE(v, nullptr);
+  EXPECT_EQ(v->line, 1);
+  EXPECT_EQ(v->column, 19);
+  EXPECT_THAT(v->message, HasSubstr("unsupported format version 2"));
+  EXPECT_EQ(r.errors.size(), 1u);
+}
+
+TEST(LoaderTest, OutOfRangeValuesAreReported) {
+  const std::string path = DataPath("out_of_range.yaml");
+  const std::string text = ReadFile(path);
+  const LoadResult r = LoadScenarioFile(path);
+  EXPECT_FALSE(r.ok());
+  struct Expected {
+    const char* key;
+    const char* line_text;
+    const char* message;
+  };
+  const Expected expected[] = {
+      {"simulation.dt_s", "dt_s: 0.5", "must be in (0, 0.1] (got 0.5)"},
+      {"cranes[0].boom_length_m", "boom_length_m: -20", "must be > 0 (got -20)"},
+      {"cranes[0].luff.initial_deg", "initial_deg: 85",
+       "must be within [min_deg, max_deg] = [10, 80]"},
+      {"cranes[0].hoist.max_paid_out_m", "max_paid_out_m: 50",
+       "must be greater than min_paid_out_m (60)"},
+      {"payloads[0].mass_kg", "mass_kg: 0", "must be > 0 (got 0)"},
+  };
+  for (const Expected& x : expected) {
+    const ScenarioError* e = Find(r, x.key);
+    if (e == nullptr) continue;
+    EXPECT_EQ(e->file, path);
+    EXPECT_EQ(e->line, LineOf(text, x.line_text)) << x.key;
+    EXPECT_THAT(e->message, HasSubstr(x.message)) << x.key;
+  }
+  EXPECT_EQ(r.errors.size(), std::size(expected)) << FormatErrors(r.errors);
+}
+
+TEST(LoaderTest, RangeChecksOfEachBlock) {
+  struct Case {
+    const char* from;
+    const char* to;
+    const char* key;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"name: test_lift\n", "name: test_lift\nsimulation: {gravity_mps2: -9.81}\n",
+       "simulation.gravity_mps2", "must be in (0, 30]"},
+      {"name: test_lift\n", "name: test_lift\nenvironment: {water_density_kgpm3: 10}\n",
+       "environment.water_density_kgpm3", "must be in [900, 1300]"},
+      {"draft_m: 5", "draft_m: 8", "vessels[0].hull.draft_m", "must be less than depth_m"},
+      {"length_m: 80", "length_m: 0", "vessels[0].hull.length_m", "must be > 0"},
+      {"radii_of_gyration_m: [7, 20, 20]", "radii_of_gyration_m: [7, -20, 20]",
+       "vessels[0].radii_of_gyration_m[1]", "must be > 0 (got -20)"},
+      {"radii_of_gyration_m: [7, 20, 20]\n",
+       "radii_of_gyration_m: [7, 20, 20]\n    damping_ratio: [0, 0, 0, 3, 0, 0]\n",
+       "vessels[0].damping_ratio[3]", "must be in [0, 2]"},
+      {"radii_of_gyration_m: [7, 20, 20]\n",
+       "radii_of_gyration_m: [7, 20, 20]\n    mooring: {sway_Npm: -1}\n",
+       "vessels[0].mooring.sway_Npm", "must be >= 0"},
+      {"cog_m: [0, 0, 0]", "cog_m: [50, 0, 0]", "vessels[0].cog_m", "outside the hull"},
+      {"cog_m: [0, 0, 0]", "cog_m: [0, 0, -6]", "vessels[0].cog_m", "below the keel"},
+      {"cog_m: [0, 0, 0]", "cog_m: [0, 0, 5]", "vessels[0].cog_m", "unstable in roll"},
+      {"base: {position_m: [-30, -5, 3]}", "base: {position_m: [-30, -5, 3], yaw_deg: 400}",
+       "cranes[0].base.yaw_deg", "must be in [-360, 360]"},
+      {"base: {position_m: [-30, -5, 3]}", "base: {position_m: [-30, -15, 3]}",
+       "cranes[0].base.position_m", "is not on vessel 'barge'"},
+      {"slew: {initial_deg: -90,", "slew: {min_deg: 0, max_deg: 90, initial_deg: -90,",
+       "cranes[0].slew.initial_deg", "must be within [min_deg, max_deg] = [0, 90]"},
+      {"slew: {initial_deg: -90,", "slew: {min_deg: -180, initial_deg: -90,",
+       "cranes[0].slew.max_deg", "given together"},
+      {"slew: {initial_deg: -90,", "slew: {initial_deg: 720,", "cranes[0].slew.initial_deg",
+       "must be in [-360, 360]"},
+      {"max_accel_degps2: 4}", "max_accel_degps2: 0}", "cranes[0].slew.max_accel_degps2",
+       "must be > 0"},
+      {"luff: {initial_deg: 45, min_deg: 10, max_deg: 80",
+       "luff: {initial_deg: 45, min_deg: 50, max_deg: 40", "cranes[0].luff.max_deg",
+       "must be greater than min_deg (50)"},
+      {"max_deg: 80", "max_deg: 95", "cranes[0].luff.max_deg", "must be in [-90, 90]"},
+      {"min_deg: 10", "min_deg: -10", "cranes[0].luff.min_deg", "boom tip is"},
+      {"initial_paid_out_m: 10", "initial_paid_out_m: 60", "cranes[0].hoist.initial_paid_out_m",
+       "must be within [min_paid_out_m, max_paid_out_m] = [1, 50]"},
+      {"min_paid_out_m: 1", "min_paid_out_m: 0", "cranes[0].hoist.min_paid_out_m", "must be > 0"},
+      {"wire: {ea_N: 1.0e8}", "wire: {ea_N: 0}", "cranes[0].wire.ea_N", "must be > 0"},
+      {"wire: {ea_N: 1.0e8}", "wire: {ea_N: 1.0e8, ca_Ns: -1}", "cranes[0].wire.ca_Ns",
+       "must be >= 0"},
+      {"size_m: [2, 3, 4]", "size_m: [2, 0, 4]", "payloads[0].shape.size_m[1]", "must be > 0"},
+      {"type: box, size_m", "type: sphere, size_m", "payloads[0].shape.type",
+       "unsupported type 'sphere'"},
+  };
+  for (const Case& c : cases) {
+    const std::string text = Replace(kValid, c.from, c.to);
+    const LoadResult r = Load(text);
+    EXPECT_FALSE(r.ok()) << c.to;
+    const ScenarioError* e = Find(r, c.key);
+    if (e == nullptr) continue;
+    EXPECT_THAT(e->message, HasSubstr(c.message)) << c.to;
+    EXPECT_EQ(r.errors.size(), 1u) << c.to << "\n" << FormatErrors(r.errors);
+  }
+}
+
+TEST(LoaderTest, BoomTipBelowBaseSuggestsMinimumLuff) {
+  // boom_foot_m z 2, boom 20 m: the tip reaches the base plane at asin(-2 / 20) = -5.74 deg.
+  const LoadResult r = Load(Replace(kValid, "min_deg: 10", "min_deg: -10"));
+  const ScenarioError* e = Find(r, "cranes[0].luff.min_deg");
+  ASSERT_NE(e, nullptr);
+  EXPECT_THAT(e->message, HasSubstr("min_deg must be > -5.7"));
+  EXPECT_TRUE(Load(Replace(kValid, "min_deg: 10", "min_deg: -5")).ok());
+}
+
+TEST(LoaderTest, PayloadMustStartClearOfTheBoomTip) {
+  // Attached at its CoG, the 4 m high box reaches 2 m above the attachment.
+  std::string text =
+      Replace(kValid, "    mass_kg: 5000\n", "    mass_kg: 5000\n    attachment_m: [0, 0, 0]\n");
+  text = Replace(text, "initial_paid_out_m: 10, min_paid_out_m: 1",
+                 "initial_paid_out_m: 1.5, min_paid_out_m: 1");
+  const LoadResult r = Load(text);
+  const ScenarioError* e = Find(r, "cranes[0].hoist.initial_paid_out_m");
+  ASSERT_NE(e, nullptr);
+  EXPECT_THAT(e->message, HasSubstr("payload 'box1' would start at the boom tip"));
+  EXPECT_EQ(r.errors.size(), 1u) << FormatErrors(r.errors);
+  EXPECT_TRUE(Load(Replace(text, "initial_paid_out_m: 1.5", "initial_paid_out_m: 2.5")).ok());
+}
+
+TEST(LoaderTest, PayloadMustNotStartInsideTheHull) {
+  // Slewed to 0 deg, the boom points along the deck; 30 m of wire put the box below the deck.
+  std::string text = Replace(kValid, "slew: {initial_deg: -90,", "slew: {initial_deg: 0,");
+  text = Replace(text, "initial_paid_out_m: 10", "initial_paid_out_m: 30");
+  const LoadResult r = Load(text);
+  const ScenarioError* e = Find(r, "cranes[0].hoist.initial_paid_out_m");
+  ASSERT_NE(e, nullptr);
+  EXPECT_THAT(e->message, HasSubstr("inside the hull of vessel 'barge'"));
+  EXPECT_EQ(r.errors.size(), 1u) << FormatErrors(r.errors);
+  // 10 m of wire keep it above the deck: tip z = 3 + 2 + 20 sin 45 = 19.1 m, bottom 19.1 - 10 - 4
+  // = 5.1 m > deck 3 m.
+  EXPECT_TRUE(Load(Replace(text, "initial_paid_out_m: 30", "initial_paid_out_m: 10")).ok());
+}
+
+TEST(LoaderTest, IdRules) {
+  struct Case {
+    const char* id;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"\"\"", "must not be empty"},
+      {"main crane", "contains ' '"},
+      {"main.crane", "contains '.'"},
+      {"a234567890123456789012345678901x", "32 characters long; at most 31"},
+  };
+  for (const Case& c : cases) {
+    const LoadResult r = Load(Replace(kValid, "- id: main", std::string("- id: ") + c.id));
+    const ScenarioError* e = Find(r, "cranes[0].id");
+    if (e == nullptr) continue;
+    EXPECT_THAT(e->message, HasSubstr(c.message)) << c.id;
+    EXPECT_EQ(r.errors.size(), 1u) << FormatErrors(r.errors);
+  }
+  EXPECT_TRUE(Load(Replace(kValid, "- id: main", "- id: a23456789012345678901234567890-")).ok());
+  EXPECT_TRUE(Load(Replace(kValid, "- id: main", "- id: Main_Crane-2")).ok());
+}
+
+TEST(LoaderTest, NameRules) {
+  EXPECT_THAT(Find(Load(Replace(kValid, "name: test_lift", "name: test lift")), "name")->message,
+              HasSubstr("contains ' '"));
+  EXPECT_THAT(Find(Load(Replace(kValid, "name: test_lift", "name:")), "name")->message,
+              HasSubstr("expected a string, got no value"));
+  EXPECT_TRUE(Load(Replace(kValid, "name: test_lift", "name: test-lift.v2")).ok());
+}
+
+TEST(LoaderTest, DuplicateIdsAreReportedAtTheSecondUse) {
+  const std::string path = DataPath("duplicate_id.yaml");
+  const std::string text = ReadFile(path);
+  const LoadResult r = LoadScenarioFile(path);
+  EXPECT_FALSE(r.ok());
+  ASSERT_EQ(r.errors.size(), 2u) << FormatErrors(r.errors);
+  const ScenarioError* vessel = Find(r, "vessels[1].id");
+  ASSERT_NE(vessel, nullptr);
+  EXPECT_EQ(vessel->file, path);
+  const int first_osv = LineOf(text, "- id: osv");
+  EXPECT_EQ(vessel->line, LineOf(text, "- id: osv\n    hull: {type: box, length_m: 40"));
+  EXPECT_EQ(vessel->column, 9);
+  EXPECT_THAT(vessel->message,
+              HasSubstr("duplicate id 'osv': already used by vessel vessels[0] (line " +
+                        std::to_string(first_osv) + ")"));
+  const ScenarioError* payload = Find(r, "payloads[0].id");
+  ASSERT_NE(payload, nullptr);
+  EXPECT_EQ(payload->line, LineOf(text, "- id: main\n    shape"));
+  EXPECT_THAT(payload->message, HasSubstr("already used by crane cranes[0]"));
+}
+
+TEST(LoaderTest, BadReferencesAreReported) {
+  const std::string path = DataPath("bad_reference.yaml");
+  const std::string text = ReadFile(path);
+  const LoadResult r = LoadScenarioFile(path);
+  EXPECT_FALSE(r.ok());
+  ASSERT_EQ(r.errors.size(), 3u) << FormatErrors(r.errors);
+  const ScenarioError* typo = Find(r, "cranes[0].vessel");
+  ASSERT_NE(typo, nullptr);
+  EXPECT_EQ(typo->line, LineOf(text, "vessel: osw"));
+  EXPECT_EQ(typo->column, ColumnOf(text, "osw"));
+  EXPECT_THAT(typo->message, HasSubstr("no vessel has the id 'osw'; did you mean 'osv'?"));
+  const ScenarioError* kind = Find(r, "cranes[1].vessel");
+  ASSERT_NE(kind, nullptr);
+  EXPECT_EQ(kind->line, LineOf(text, "vessel: box1"));
+  EXPECT_THAT(kind->message, HasSubstr("'box1' is the id of payload payloads[0]"));
+  const ScenarioError* twice = Find(r, "cranes[1].payload");
+  ASSERT_NE(twice, nullptr);
+  EXPECT_EQ(twice->line, LineOf(text, "payload: box1\npayloads:"));
+  EXPECT_THAT(twice->message, HasSubstr("already hangs from crane 'fore' (cranes[0])"));
+}
+
+TEST(LoaderTest, ReferenceWithoutAnyCandidates) {
+  const LoadResult r = Load(Replace(kValid, "    payload: box1\n", "    payload: hook_block\n"));
+  EXPECT_THAT(Find(r, "cranes[0].payload")->message, HasSubstr("(payloads: box1)"));
+  std::string no_payloads = kValid.substr(0, kValid.find("payloads:"));
+  const LoadResult r2 = Load(no_payloads);
+  EXPECT_THAT(Find(r2, "cranes[0].payload")->message,
+              HasSubstr("the scenario defines no payloads"));
+}
+
+TEST(LoaderTest, TooManyEntities) {
+  const std::string path = DataPath("too_many_cranes.yaml");
+  const std::string text = ReadFile(path);
+  const LoadResult r = LoadScenarioFile(path);
+  EXPECT_FALSE(r.ok());
+  ASSERT_EQ(r.errors.size(), 1u) << FormatErrors(r.errors);
+  EXPECT_EQ(r.errors[0].key, "cranes");
+  EXPECT_EQ(r.errors[0].line, LineOf(text, "cranes:"));
+  EXPECT_THAT(r.errors[0].message,
+              HasSubstr("too many cranes: 5 listed; this build supports at most " +
+                        std::to_string(kMaxCranes)));
+
+  std::string vessels = "vessels:\n";
+  for (int i = 0; i <= kMaxVessels; ++i) {
+    vessels += "  - id: v" + std::to_string(i) +
+               "\n    hull: {type: box, length_m: 80, beam_m: 20, draft_m: 5, depth_m: 8}\n"
+               "    cog_m: [0, 0, 0]\n    radii_of_gyration_m: [7, 20, 20]\n";
+  }
+  const LoadResult r2 = Load(Replace(kValid, "vessels:\n", vessels));
+  ASSERT_EQ(r2.errors.size(), 1u) << FormatErrors(r2.errors);
+  EXPECT_EQ(r2.errors[0].key, "vessels");
+  EXPECT_THAT(r2.errors[0].message, HasSubstr("kMaxVessels"));
+
+  const LoadResult r3 = Load("liftsim_scenario: 1\nname: x\ncranes: []\n");
+  ASSERT_EQ(r3.errors.size(), 1u) << FormatErrors(r3.errors);
+  EXPECT_EQ(r3.errors[0].key, "cranes");
+  EXPECT_THAT(r3.errors[0].message, HasSubstr("at least 1 crane is required"));
+}
+
+TEST(LoaderTest, AllErrorsOfAFileAreCollectedInFileOrder) {
+  const std::string path = DataPath("many_errors.yaml");
+  const std::string text = ReadFile(path);
+  const LoadResult r = LoadScenarioFile(path);
+  EXPECT_FALSE(r.ok());
+  const char* expected_keys[] = {
+      "simulation.dt_s",       "vessels[0].damping_ratio",
+      "cranes[0].base.yaw_dg", "cranes[0].luff.max_speed_degps",
+      "cranes[0].payload",     "payloads[0].mass_kg",
+  };
+  ASSERT_EQ(r.errors.size(), std::size(expected_keys)) << FormatErrors(r.errors);
+  int last_line = 0;
+  for (std::size_t i = 0; i < r.errors.size(); ++i) {
+    EXPECT_EQ(r.errors[i].key, expected_keys[i]);
+    EXPECT_EQ(r.errors[i].file, path);
+    EXPECT_GT(r.errors[i].line, last_line);
+    last_line = r.errors[i].line;
+  }
+  EXPECT_EQ(r.errors[0].line, LineOf(text, "dt_s: 0"));
+  EXPECT_EQ(r.errors[2].line, LineOf(text, "yaw_dg"));
+  EXPECT_EQ(r.errors[5].line, LineOf(text, "five tonnes"));
+}
+
+TEST(LoaderTest, DuplicateKeysAreErrors) {
+  const LoadResult r =
+      Load(Replace(kValid, "boom_length_m: 20\n", "boom_length_m: 20\n    boom_length_m: 25\n"));
+  ASSERT_EQ(r.errors.size(), 1u) << FormatErrors(r.errors);
+  EXPECT_EQ(r.errors[0].key, "cranes[0].boom_length_m");
+  EXPECT_EQ(r.errors[0].line, LineOf(kValid, "boom_length_m: 20") + 1);
+  EXPECT_THAT(r.errors[0].message,
+              HasSubstr("duplicate key 'boom_length_m' (first given at line " +
+                        std::to_string(LineOf(kValid, "boom_length_m: 20")) + ")"));
+}
+
+TEST(LoaderTest, DocumentShapeErrors) {
+  const LoadResult empty = Load("");
+  ASSERT_EQ(empty.errors.size(), 1u);
+  EXPECT_THAT(empty.errors[0].message, HasSubstr("no YAML document"));
+  EXPECT_EQ(empty.errors[0].line, 1);
+
+  const LoadResult list = Load("- a\n- b\n");
+  ASSERT_EQ(list.errors.size(), 1u);
+  EXPECT_THAT(list.errors[0].message, HasSubstr("expected a mapping"));
+
+  const LoadResult two = Load(kValid + "---\nname: second\n");
+  ASSERT_EQ(two.errors.size(), 1u) << FormatErrors(two.errors);
+  EXPECT_THAT(two.errors[0].message, HasSubstr("one YAML document"));
+  EXPECT_EQ(two.errors[0].line, LineOf(kValid + "---\nname: second\n", "---"));
+  EXPECT_FALSE(two.ok());
+}
+
+TEST(LoaderTest, StrayTopLevelCommaIsASyntaxError) {
+  // yaml-cpp 0.7's LoadAll never returns on this text; the loader must.
+  for (const std::string& text : {std::string(","), "# comment\n,\n" + kValid}) {
+    const LoadResult r = Load(text);
+    ASSERT_EQ(r.errors.size(), 1u) << FormatErrors(r.errors);
+    EXPECT_EQ(r.errors[0].ToString(), "test.yaml:" + std::to_string(LineOf(text, ",")) +
+                                          ":1: YAML syntax error: unexpected ','");
+  }
+}
+
+TEST(LoaderTest, UnreadableFiles) {
+  const LoadResult missing = LoadScenarioFile(DataPath("does_not_exist.yaml"));
+  EXPECT_FALSE(missing.ok());
+  ASSERT_EQ(missing.errors.size(), 1u);
+  EXPECT_EQ(missing.errors[0].file, DataPath("does_not_exist.yaml"));
+  EXPECT_EQ(missing.errors[0].line, 0);
+  EXPECT_THAT(missing.errors[0].message, HasSubstr("no such file"));
+
+  const LoadResult dir = LoadScenarioFile(DataPath(""));
+  ASSERT_EQ(dir.errors.size(), 1u);
+  EXPECT_THAT(dir.errors[0].message, HasSubstr("is a directory"));
+}
+
+}  // namespace
+}  // namespace liftsim::scenarios
