@@ -1,0 +1,35 @@
+#include "status_line.h"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+namespace liftsim::app {
+namespace {
+
+TEST(StatusLine, ShowsTimeJointsTensionAndWatchdog) {
+  Model m;
+  CraneModel c;
+  c.id = "main";
+  m.cranes.push_back(c);
+  Snapshot s;
+  s.outputs.time_s = 12.5;
+  s.outputs.cranes[0].slew_rad = std::numbers::pi / 2;
+  s.outputs.cranes[0].tension_N = 490500.0;
+  s.outputs.cranes[0].command.slew = -0.5;
+  StatusExtras e;
+  e.wall_elapsed_s = 12.5;
+  e.has_can = true;
+  e.watchdog_neutral = true;
+  const std::string line = FormatStatusLine(m, s, e);
+  EXPECT_NE(line.find("t   12.50 s"), std::string::npos) << line;
+  EXPECT_NE(line.find("x1.00"), std::string::npos) << line;
+  EXPECT_NE(line.find("slew   90.0 deg"), std::string::npos) << line;
+  EXPECT_NE(line.find("490.5 kN"), std::string::npos) << line;
+  EXPECT_NE(line.find("-0.50"), std::string::npos) << line;
+  EXPECT_NE(line.find("no joystick"), std::string::npos) << line;
+  EXPECT_EQ(line.find('\n'), std::string::npos);
+}
+
+}  // namespace
+}  // namespace liftsim::app
