@@ -24,3 +24,6 @@ if(LIFTSIM_BUILD_TESTS)
                      LABELS unit)
   endforeach()
 endif()
+
+# Sub-areas with their own source and test lists.
+include(src/waves/sources.cmake)
