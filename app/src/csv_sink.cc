@@ -21,7 +21,7 @@ std::vector<std::string> CsvColumns(const Model& model) {
       c.push_back(id + "." + n);
   };
   for (const VesselModel& v : model.vessels) {
-    add(v.id, {"x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad"});
+    add(v.id, {"x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad", "wave_eta_m"});
   }
   for (const CraneModel& cr : model.cranes) {
     add(cr.id, {"slew_rad", "luff_rad", "paid_out_m", "tension_N", "tip_x_m", "tip_y_m", "tip_z_m",
@@ -45,6 +45,7 @@ void FormatCsvRow(const Model& model, const Outputs& o, std::string* line) {
     Append(v.rpy_WV.roll_rad, line);
     Append(v.rpy_WV.pitch_rad, line);
     Append(v.rpy_WV.yaw_rad, line);
+    Append(v.wave_elevation_m, line);
   }
   for (std::size_t i = 0; i < model.cranes.size(); ++i) {
     const CraneOutputs& c = o.cranes[i];

@@ -35,6 +35,13 @@ std::string FinalizeModel(Model* model) {
   if (static_cast<int>(model->payloads.size()) > kMaxPayloads) {
     err << "more than " << kMaxPayloads << " payloads; ";
   }
+  if (const std::string sea = ValidateSeaState(model->sea); !sea.empty()) {
+    err << "sea state: " << sea << "; ";
+  }
+  if (model->sea.gravity_mps2 != model->gravity_mps2 ||
+      model->sea.water_density_kgpm3 != model->water_density_kgpm3) {
+    err << "the sea state was built with another gravity or water density than the model's; ";
+  }
   if (model->initial.cranes.size() != model->cranes.size()) {
     err << "initial conditions must be given for every crane; ";
   }

@@ -56,6 +56,16 @@ void Kinematics(const Model& model, const State& state, Workspace* ws) noexcept 
   }
 }
 
+// Stage 3: the incident waves at this step, where they are needed.
+void Environment(const Model& model, const State& state, Workspace* ws) noexcept {
+  AdvanceWaves(state.step, &ws->waves);
+  const int nv = Count(model.vessels.size(), kMaxVessels);
+  for (int k = 0; k < nv; ++k) {
+    const Vec3& p = state.vessels[k].X_WV.p_AB;
+    ws->surface_at_vessel[k] = WaveSurfaceAt(ws->waves, p.x(), p.y());
+  }
+}
+
 // Stage 4a: hoist wires (tension only).
 void WireLoads(const Model& model, const State& state, Workspace* ws) noexcept {
   const int nc = Count(model.cranes.size(), kMaxCranes);
@@ -182,6 +192,7 @@ void FillOutputs(const Model& model, const State& state, const Inputs& applied, 
     o.rpy_WV = RollPitchYawFromQuat(vs.X_WV.q_AB);
     o.v_WV_W = vs.X_WV.q_AB * vs.V_WV_V.head<3>();
     o.w_WV_W = vs.X_WV.q_AB * vs.V_WV_V.tail<3>();
+    o.wave_elevation_m = ws.surface_at_vessel[k].eta_m;
   }
   for (int i = 0; i < out->num_cranes; ++i) {
     const CraneState& cs = state.cranes[i];
@@ -220,13 +231,14 @@ void Step(const Model& model, const Inputs& inputs, State* state, Outputs* outpu
           Workspace* ws) noexcept {
   ApplyInputs(model, inputs, state);  // 1
   Kinematics(model, *state, ws);      // 2
-  // 3 environment: still water for now (waves come with the vessel issue).
-  Loads(model, *state, ws);          // 4
-  Accelerations(model, *state, ws);  // 5
+  Environment(model, *state, ws);     // 3 (no wave loads yet: they come with the hydro models)
+  Loads(model, *state, ws);           // 4
+  Accelerations(model, *state, ws);   // 5
   // 6 contacts: none yet (Bullet narrowphase comes with the crane issue).
   Integrate(model, *ws, state);  // 7
   // 8: the monitors and the outputs describe the new state.
   Kinematics(model, *state, ws);
+  Environment(model, *state, ws);
   WireLoads(model, *state, ws);
   Monitors(model, *ws, state);
   FillOutputs(model, *state, inputs, *ws, outputs);
@@ -235,12 +247,15 @@ void Step(const Model& model, const Inputs& inputs, State* state, Outputs* outpu
 void CalcOutputs(const Model& model, const State& state, const Inputs& applied, Outputs* outputs,
                  Workspace* ws) noexcept {
   Kinematics(model, state, ws);
+  Environment(model, state, ws);
   WireLoads(model, state, ws);
   FillOutputs(model, state, applied, *ws, outputs);
 }
 
-Workspace MakeWorkspace(const Model& /*model*/) {
-  return Workspace{};
+Workspace MakeWorkspace(const Model& model) {
+  Workspace ws{};
+  InitWaveWorkspace(model.sea, model.dt_s, &ws.waves);
+  return ws;
 }
 
 }  // namespace liftsim

@@ -141,3 +141,29 @@ TEST(Step, BitIdenticalForTheSameInputs) {
 
 }  // namespace
 }  // namespace liftsim
+
+namespace liftsim {
+namespace {
+
+// The environment stage: the outputs carry the incident wave elevation at each vessel, the regular
+// wave's eta = a cos(omega t - k x + phi) at the vessel's (x, y), at the output's time.
+TEST(Step, WaveElevationAtTheVesselFollowsTheRegularWave) {
+  Model m = testing::FloatingCraneModel();
+  SeaEnvironment env;
+  env.gravity_mps2 = m.gravity_mps2;
+  env.water_density_kgpm3 = m.water_density_kgpm3;
+  m.sea = MakeCalmSea(env);
+  ASSERT_EQ(AddRegularWave({2.0, 9.0, 0.0, 0.3}, &m.sea), "");
+  Sim sim(m);
+  const double omega = 2.0 * std::numbers::pi / 9.0;
+  for (int i = 0; i < 5; ++i) {
+    sim.Run(1000);
+    const double x = sim.state.vessels[0].X_WV.p_AB.x();
+    const double k = m.sea.components[0].k_radpm;
+    EXPECT_NEAR(sim.out.vessels[0].wave_elevation_m, std::cos(omega * sim.out.time_s - k * x + 0.3),
+                1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace liftsim

@@ -22,6 +22,7 @@
 #include "liftsim/rt_core/box_hull.h"
 #include "liftsim/rt_core/capacity.h"
 #include "liftsim/rt_core/model.h"
+#include "liftsim/rt_core/waves/sea_state.h"
 #include "yaml_reader.h"
 
 namespace liftsim::scenarios {
@@ -215,6 +216,9 @@ class Loader {
                                            bool limits_required, double abs_limit_deg);
   std::optional<Hoist> ReadHoist(const MapReader& crane);
   std::optional<Ref> ReadRef(const MapReader& m, std::string_view key);
+  void ReadEnvironment(const MapReader& top, Model* model);
+  void ReadWave(const YAML::Node& node, const std::string& path, const YAML::Mark& where,
+                SeaState* sea);
 
   // Calls `read(item, path, mark)` for each item of the list at `key`, checking its length.
   template <typename Read>
@@ -652,6 +656,101 @@ void Loader::CheckCraneAgainstPayload(const CraneEntry& c, const PayloadEntry& p
   }
 }
 
+// One entry of environment.waves: a regular wave or an irregular sea, appended to *sea.
+void Loader::ReadWave(const YAML::Node& node, const std::string& path, const YAML::Mark& where,
+                      SeaState* sea) {
+  const MapReader m(sink_, node, path, where,
+                    {"type", "height_m", "period_s", "hs_m", "tp_s", "gamma", "direction_deg",
+                     "phase_deg", "spreading", "frequencies", "seed"});
+  if (!m.valid()) return;
+  const std::size_t before = sink_->count();
+  CheckType(m, {"regular", "jonswap", "pierson_moskowitz"});
+  const std::string type = m.String("type", Need::kRequired).value_or("");
+  const double direction_rad =
+      NumberIn(m, "direction_deg", Need::kOptional, Closed(-360.0, 360.0)).value_or(0.0) *
+      std::numbers::pi / 180.0;
+  std::string problem;
+  if (type == "regular") {
+    for (const char* k : {"hs_m", "tp_s", "gamma", "spreading", "frequencies", "seed"}) {
+      if (m.Has(k))
+        m.Error(k, "not a key of a regular wave (height_m, period_s, direction_deg, phase_deg)");
+    }
+    RegularWave w;
+    w.height_m = NumberIn(m, "height_m", Need::kRequired, kPositive).value_or(0.0);
+    w.period_s = NumberIn(m, "period_s", Need::kRequired, kPositive).value_or(0.0);
+    w.direction_rad = direction_rad;
+    w.phase_rad = NumberIn(m, "phase_deg", Need::kOptional, Closed(-360.0, 360.0)).value_or(0.0) *
+                  std::numbers::pi / 180.0;
+    if (sink_->count() == before) problem = AddRegularWave(w, sea);
+  } else if (type == "jonswap" || type == "pierson_moskowitz") {
+    for (const char* k : {"height_m", "period_s", "phase_deg"}) {
+      if (m.Has(k)) m.Error(k, "not a key of an irregular sea (hs_m, tp_s, ...)");
+    }
+    const double hs = NumberIn(m, "hs_m", Need::kRequired, kPositive).value_or(0.0);
+    const double tp = NumberIn(m, "tp_s", Need::kRequired, kPositive).value_or(0.0);
+    IrregularSea sea_spec;
+    if (type == "jonswap") {
+      const double gamma = NumberIn(m, "gamma", Need::kOptional, Closed(1.0, 10.0)).value_or(0.0);
+      sea_spec.spectrum = JonswapSpectrum(hs, tp, gamma);
+    } else {
+      if (m.Has("gamma")) m.Error("gamma", "a Pierson-Moskowitz spectrum has no gamma");
+      sea_spec.spectrum = PiersonMoskowitzSpectrum(hs, tp);
+    }
+    sea_spec.spreading = LongCrested(direction_rad);
+    if (const auto sp = m.Map("spreading", Need::kOptional, {"type", "exponent", "directions"})) {
+      CheckType(*sp, {"cos2s", "cosn"});
+      const double exponent = NumberIn(*sp, "exponent", Need::kRequired, kPositive).value_or(1.0);
+      const auto directions = sp->Integer("directions", Need::kOptional).value_or(15);
+      if (directions < 1 || directions > 64) {
+        sp->Error("directions", "must be in [1, 64] (got " + std::to_string(directions) + ")");
+      }
+      const int nd = static_cast<int>(std::clamp<long long>(directions, 1, 64));
+      sea_spec.spreading = sp->String("type", Need::kRequired).value_or("") == "cosn"
+                               ? CosNSpreading(direction_rad, exponent, nd)
+                               : Cos2sSpreading(direction_rad, exponent, nd);
+    }
+    const auto frequencies = m.Integer("frequencies", Need::kOptional).value_or(200);
+    if (frequencies < 1 || frequencies > kMaxWaveComponents) {
+      m.Error("frequencies", "must be in [1, " + std::to_string(kMaxWaveComponents) + "] (got " +
+                                 std::to_string(frequencies) + ")");
+    }
+    sea_spec.num_frequencies =
+        static_cast<int>(std::clamp<long long>(frequencies, 1, kMaxWaveComponents));
+    const auto seed = m.Integer("seed", Need::kRequired);
+    if (seed && *seed < 0) m.Error("seed", "must be a non-negative integer");
+    sea_spec.seed = static_cast<std::uint64_t>(std::max<long long>(seed.value_or(0), 0));
+    if (sink_->count() == before) problem = AddIrregularSea(sea_spec, sea);
+  }
+  if (!problem.empty()) m.Error("type", problem);
+}
+
+// environment: water, current and waves.
+void Loader::ReadEnvironment(const MapReader& top, Model* model) {
+  const auto env = top.Map("environment", Need::kOptional,
+                           {"water_density_kgpm3", "water_depth_m", "current_mps", "waves"});
+  SeaEnvironment sea_env;
+  sea_env.gravity_mps2 = model->gravity_mps2;
+  if (env) {
+    model->water_density_kgpm3 = NumberIn(*env, "water_density_kgpm3", Need::kOptional,
+                                          Closed(kMinWaterDensity_kgpm3, kMaxWaterDensity_kgpm3))
+                                     .value_or(model->water_density_kgpm3);
+    sea_env.water_depth_m =
+        NumberIn(*env, "water_depth_m", Need::kOptional, kPositive).value_or(sea_env.water_depth_m);
+    if (const auto c = Vector3(*env, "current_mps", Need::kOptional)) {
+      if (c->z() != 0.0) env->Error("current_mps", "a current is horizontal: its z must be 0");
+      sea_env.current_W_mps = *c;
+    }
+  }
+  sea_env.water_density_kgpm3 = model->water_density_kgpm3;
+  model->sea = MakeCalmSea(sea_env);
+  if (env) {
+    ReadList(*env, "waves", Need::kOptional, 0, kMaxWaveComponents, "kMaxWaveComponents",
+             [&](const YAML::Node& n, const std::string& path, const YAML::Mark& where) {
+               ReadWave(n, path, where, &model->sea);
+             });
+  }
+}
+
 std::optional<Model> Loader::Load(const YAML::Node& doc, std::string* description) {
   Model model;
   const MapReader top(sink_, doc, "", YAML::Mark(),
@@ -678,11 +777,7 @@ std::optional<Model> Loader::Load(const YAML::Node& doc, std::string* descriptio
         NumberIn(*sim, "gravity_mps2", Need::kOptional, {0.0, false, kMaxGravity_mps2, true})
             .value_or(model.gravity_mps2);
   }
-  if (const auto env = top.Map("environment", Need::kOptional, {"water_density_kgpm3"})) {
-    model.water_density_kgpm3 = NumberIn(*env, "water_density_kgpm3", Need::kOptional,
-                                         Closed(kMinWaterDensity_kgpm3, kMaxWaterDensity_kgpm3))
-                                    .value_or(model.water_density_kgpm3);
-  }
+  ReadEnvironment(top, &model);
 
   std::vector<VesselEntry> vessels;
   std::vector<PayloadEntry> payloads;

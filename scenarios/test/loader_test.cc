@@ -743,3 +743,60 @@ TEST(LoaderTest, UnreadableFiles) {
 
 }  // namespace
 }  // namespace liftsim::scenarios
+
+namespace liftsim::scenarios {
+namespace {
+
+constexpr const char* kWavesScenario = R"(liftsim_scenario: 1
+name: waves
+environment:
+  water_depth_m: 150
+  current_mps: [0.3, 0.0, 0.0]
+  waves:
+    - {type: regular, height_m: 1.0, period_s: 9.0, direction_deg: 90}
+    - {type: jonswap, hs_m: 2.5, tp_s: 7.0, direction_deg: 180, frequencies: 100, seed: 7,
+       spreading: {type: cos2s, exponent: 10, directions: 5}}
+cranes:
+  - id: c
+    base: {position_m: [0, 0, 0], yaw_deg: 0}
+    boom_foot_m: [1, 0, 5]
+    boom_length_m: 30
+    slew: {initial_deg: 0, max_speed_degps: 6, max_accel_degps2: 6}
+    luff: {initial_deg: 60, min_deg: 10, max_deg: 80, max_speed_degps: 3, max_accel_degps2: 3}
+    hoist: {initial_paid_out_m: 20, min_paid_out_m: 2, max_paid_out_m: 100, max_speed_mps: 0.5, max_accel_mps2: 0.5}
+    wire: {ea_N: 2.6e8}
+)";
+
+TEST(LoaderWavesTest, RegularAndIrregularWavesBuildTheSeaState) {
+  const LoadResult r = LoadScenarioText(kWavesScenario, "waves.yaml");
+  ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
+  const SeaState& sea = r.scenario->model.sea;
+  ASSERT_EQ(sea.components.size(), 1u + 100u * 5u);
+  EXPECT_NEAR(sea.components[0].amplitude_m, 0.5, 1e-12);
+  EXPECT_NEAR(sea.components[0].sin_beta, 1.0, 1e-12);  // travelling along +y
+  EXPECT_DOUBLE_EQ(sea.water_depth_m, 150.0);
+  EXPECT_DOUBLE_EQ(sea.current_W_mps.x(), 0.3);
+  // The irregular part carries the spectrum's m0 = Hs^2 / 16.
+  double m0 = 0.0;
+  for (std::size_t j = 1; j < sea.components.size(); ++j) {
+    m0 += 0.5 * sea.components[j].amplitude_m * sea.components[j].amplitude_m;
+  }
+  EXPECT_NEAR(m0, 2.5 * 2.5 / 16.0, 0.03 * 2.5 * 2.5 / 16.0);
+  // The same seed gives the same sea.
+  const LoadResult again = LoadScenarioText(kWavesScenario, "waves.yaml");
+  EXPECT_EQ(again.scenario->model.sea.components[42].phase_rad, sea.components[42].phase_rad);
+}
+
+TEST(LoaderWavesTest, WaveErrorsNameTheKey) {
+  std::string text = kWavesScenario;
+  text.replace(text.find("seed: 7,"), 8, "");
+  text.replace(text.find("height_m: 1.0"), 13, "height_m: -1.0");
+  const LoadResult r = LoadScenarioText(text, "waves.yaml");
+  ASSERT_FALSE(r.ok());
+  const std::string all = FormatErrors(r.errors);
+  EXPECT_NE(all.find("environment.waves[0].height_m"), std::string::npos) << all;
+  EXPECT_NE(all.find("environment.waves[1].seed"), std::string::npos) << all;
+}
+
+}  // namespace
+}  // namespace liftsim::scenarios

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "liftsim/rt_core/spatial.h"
+#include "liftsim/rt_core/waves/sea_state.h"
 
 namespace liftsim {
 
@@ -91,6 +92,7 @@ struct Model {
   double dt_s = 1e-3;
   double gravity_mps2 = 9.80665;
   double water_density_kgpm3 = 1025.0;
+  SeaState sea;  // the realised sea (components fixed at build time from the scenario's seed)
   std::vector<VesselModel> vessels;
   std::vector<CraneModel> cranes;
   std::vector<PayloadModel> payloads;

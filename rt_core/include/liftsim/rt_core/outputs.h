@@ -13,8 +13,9 @@ namespace liftsim {
 struct VesselOutputs {
   RigidTransform X_WV;
   RollPitchYaw rpy_WV;
-  Vec3 v_WV_W = Vec3::Zero();  // velocity of V's origin [m/s]
-  Vec3 w_WV_W = Vec3::Zero();  // angular velocity [rad/s]
+  Vec3 v_WV_W = Vec3::Zero();     // velocity of V's origin [m/s]
+  Vec3 w_WV_W = Vec3::Zero();     // angular velocity [rad/s]
+  double wave_elevation_m = 0.0;  // incident wave elevation at V's origin (x, y) [m]
 };
 
 struct CraneOutputs {

@@ -6,12 +6,16 @@
 
 #include "liftsim/rt_core/capacity.h"
 #include "liftsim/rt_core/spatial.h"
+#include "liftsim/rt_core/waves/wave_field.h"
 
 namespace liftsim {
 
 struct Model;
 
 struct Workspace {
+  // Environment stage: the wave components' phasors at this step, and the surface at each vessel.
+  WaveWorkspace waves{};
+  std::array<WaveSurface, kMaxVessels> surface_at_vessel{};
   // Kinematics stage.
   std::array<RigidTransform, kMaxCranes> X_WT{};  // boom tip pose in W (orientation = base)
   std::array<Vec3, kMaxCranes> v_WT_W{};          // boom tip velocity in W
