@@ -8,3 +8,7 @@ target_compile_definitions(liftsim_bench PRIVATE
 add_executable(liftsim_waves_bench waves_bench.cc)
 target_link_libraries(liftsim_waves_bench PRIVATE liftsim::rt_core benchmark::benchmark
                       benchmark::benchmark_main)
+
+add_executable(liftsim_radiation_bench radiation_bench.cc)
+target_link_libraries(liftsim_radiation_bench PRIVATE liftsim::rt_core benchmark::benchmark
+                      benchmark::benchmark_main)

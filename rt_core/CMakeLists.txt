@@ -27,3 +27,4 @@ endif()
 
 # Sub-areas with their own source and test lists.
 include(src/waves/sources.cmake)
+include(src/radiation/sources.cmake)

@@ -1,0 +1,205 @@
+#pragma once
+// The radiation memory term of the Cummins equation as a state-space model, per vessel:
+//
+//   (M + A_inf) nu' + mu + ... = tau,   mu_i(t) = sum_j int_0^t K_ij(t - s) nu_j(s) ds,
+//
+// realised as x' = A_r x + B_r nu, mu = C_r x (no feed-through), one single-input single-output
+// block per significant DOF pair (i, j): input nu_j, output mu_i, in real modal form (1x1 and 2x2
+// diagonal blocks, see rational_fit.h).
+//
+// Build time (allocates, may fail with a message): FitRadiationSystem() identifies the pairs from
+// a HydroDatabase, CheckRadiationSystem() verifies stability, strict properness, K(0) = 0 and
+// passivity, DiscretiseRadiation() computes the exact hold-equivalent discrete model once for the
+// fixed step. Run time (noexcept, no allocation, deterministic): RadiationForce() and
+// AdvanceRadiation() on a fixed-capacity RadiationState that lives in the simulation State.
+
+#include <Eigen/Core>
+#include <array>
+#include <complex>
+#include <string>
+#include <vector>
+
+#include "liftsim/rt_core/hydro_database.h"
+#include "liftsim/rt_core/radiation/rational_fit.h"
+#include "liftsim/rt_core/radiation/retardation.h"
+#include "liftsim/rt_core/spatial.h"
+
+namespace liftsim {
+
+// Radiation states per vessel. The ITI barge fit uses 48 (3 % target) or 81 (1 %) (see
+// docs/radiation.md); a ship with all
+// six diagonal terms and the four couplings of port-starboard symmetry at order 10 needs 100.
+inline constexpr int kMaxRadiationStates = 192;
+
+using CMat6 = Eigen::Matrix<std::complex<double>, 6, 6>;
+
+// ---------------------------------------------------------------------------------------------
+// Continuous-time model.
+
+struct RadiationPair {
+  int row = 0;  // output: force/moment DOF i (0..5)
+  int col = 0;  // input: velocity DOF j (0..5)
+  RationalModel k;
+};
+
+struct RadiationSystem {
+  std::vector<RadiationPair> pairs;
+  int num_states() const;
+  CMat6 FrequencyResponse(double omega_radps) const;  // K(iw), 6x6
+};
+
+// Dense realisation (A_r, B_r, C_r) of the whole system, states in pair order.
+void RealiseStateSpace(const RadiationSystem& system, Eigen::MatrixXd* a, Eigen::MatrixXd* b,
+                       Eigen::MatrixXd* c);
+
+// A general strictly proper model x' = A x + B nu, mu = C x (e.g. a WAMIT or HydroDyn .ss file)
+// brought into the pair form by an eigendecomposition of A: each mode contributes its residue
+// c_i b_j to pair (i, j) (a mode that feeds several pairs is repeated in each). A must be
+// diagonalisable with stable eigenvalues; residues below rel_tol of the largest are dropped.
+std::string RadiationSystemFromStateSpace(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                                          const Eigen::MatrixXd& c, RadiationSystem* out,
+                                          double rel_tol = 1e-9);
+
+// ---------------------------------------------------------------------------------------------
+// Identification from a database.
+
+struct RadiationFitOptions {
+  RationalFitOptions rational;
+  // Diagonal pair (i, i) gets states when max_w B_ii(w) >= diagonal_significance *
+  // max_w w |A_ii(w)| (damping against inertial reactance: a damping-ratio-like measure).
+  double diagonal_significance = 1e-3;
+  // Off-diagonal pair (i, j) gets states when max_w |B_ij(w)| >= coupling_significance *
+  // sqrt(max_w B_ii(w) max_w B_jj(w)).
+  double coupling_significance = 0.02;
+  // Fit (B_ij + B_ji) / 2 and (A_ij + A_ji) / 2 once and use it for both (i, j) and (j, i), so
+  // the fitted K(iw) is symmetric and its damping matrix is Re K.
+  bool symmetrise = true;
+  // Frequencies used by the fit (the data outside is ignored).
+  double omega_min_radps = 0.0;
+  double omega_max_radps = 1e300;
+  // Irregular frequencies (spurious spikes of BEM panel codes without irregular-frequency
+  // removal): where the second difference of w A_ij(w) exceeds irregular_threshold times that of
+  // B_ij(w) nearby (and 1 % of max |K|): there A jumps while B does not, unlike at a physical
+  // resonance. The fit then uses B up to irregular_margin_re and A up to irregular_margin_im
+  // times the lowest such frequency (A is spoiled over a wider band than B).
+  bool cut_at_irregular_frequencies = true;
+  double irregular_threshold = 30.0;
+  double irregular_margin_re = 0.9;
+  double irregular_margin_im = 0.6;
+  // When the database lacks A_inf, it is estimated with Ogilvie's relation.
+  OgilvieOptions ogilvie;
+  int max_states = kMaxRadiationStates;
+};
+
+struct RadiationPairReport {
+  int row = 0;
+  int col = 0;
+  double max_damping = 0.0;  // max_w |B_ij(w)| (symmetrised)
+  bool fitted = false;       // false: skipped as negligible
+  int order = 0;
+  double error = 0.0;   // normalised frequency-response error of the fit
+  bool passive = true;  // (diagonal pairs) Re K_ii(iw) >= 0 everywhere
+  int passivity_rounds = 0;
+  double omega_fit_min = 0.0;
+  double omega_fit_max = 0.0;
+  double omega_fit_max_im = 0.0;  // A(w) used up to here
+  double omega_irregular = 0.0;   // lowest irregular frequency found (inf: none)
+  int points = 0;
+};
+
+struct RadiationFitReport {
+  std::vector<RadiationPairReport> pairs;  // i <= j when symmetrised
+  bool a_inf_estimated = false;
+  Mat6 a_inf = Mat6::Zero();         // the A_inf used for K(iw) = B + iw (A - A_inf)
+  Mat6 a_inf_spread = Mat6::Zero();  // Ogilvie's RMS spread when estimated
+  int num_states = 0;
+  std::string Summary() const;  // one line per pair, for logs and docs
+};
+
+// Identifies the pairs of `db` (needs omega, A(w), B(w); A_inf from the database or estimated).
+// Returns an empty string on success, else what went wrong (no data, over capacity, a fit that
+// is unstable or not passive).
+std::string FitRadiationSystem(const HydroDatabase& db, const RadiationFitOptions& options,
+                               RadiationSystem* out, RadiationFitReport* report = nullptr);
+
+// ---------------------------------------------------------------------------------------------
+// Checks.
+
+struct RadiationChecks {
+  bool stable = false;
+  double max_pole_real = 0.0;           // max Re(eig A_r)
+  bool strictly_proper = true;          // D = 0: true by construction of the modal form
+  double max_k0 = 0.0;                  // max_ij |K_ij(0)|
+  double max_k0_relative = 0.0;         // ... / max_ij,w |K_ij(iw)| over the grid
+  bool zero_at_origin = false;          // max_k0_relative <= 1e-9
+  double min_damping_eigenvalue = 0.0;  // min over the grid of the smallest eigenvalue of Re K
+  double min_damping_relative = 0.0;    // ... / max over the grid of the largest eigenvalue
+  double worst_omega = 0.0;             // where the minimum occurs
+  bool passive = false;                 // min_damping_relative >= -1e-9
+};
+
+// Passivity on a log grid of `points` frequencies from omega_lo to omega_hi: the damping matrix
+// Re K(iw) = (K + K^H)/2 of a symmetric K must be positive semi-definite (for one pair:
+// Re K_ii(iw) >= 0). Also checks every diagonal pair on its own.
+RadiationChecks CheckRadiationSystem(const RadiationSystem& system, double omega_lo = 1e-3,
+                                     double omega_hi = 1e3, int points = 4000);
+
+// ---------------------------------------------------------------------------------------------
+// Real-time model.
+
+enum class RadiationHold {
+  kZeroOrder,   // nu held at nu_begin over the step
+  kFirstOrder,  // nu linear from nu_begin to nu_end over the step (the default: O(dt^2))
+};
+
+// Exact discretisation on the fixed step: for each block, exp([A B 0; 0 0 1; 0 0 0] dt) gives
+// Ad = e^{A dt}, G0 = int_0^dt e^{A s} ds B and G1 = (1/dt) int_0^dt e^{A s} (dt - s) ds B;
+// x_{k+1} = Ad x_k + (G0 - G1) u_k + G1 u_{k+1} (first-order hold) or Ad x_k + G0 u_k (zero).
+struct RadiationModel {
+  struct Block2 {
+    double ad[4] = {};  // row-major 2x2
+    double g_begin[2] = {};
+    double g_end[2] = {};
+    double c[2] = {};
+    int in = 0;   // velocity DOF
+    int out = 0;  // force DOF
+  };
+  struct Block1 {
+    double ad = 0.0;
+    double g_begin = 0.0;
+    double g_end = 0.0;
+    double c = 0.0;
+    int in = 0;
+    int out = 0;
+  };
+  double dt_s = 0.0;
+  RadiationHold hold = RadiationHold::kFirstOrder;
+  int num_states = 0;  // 2 * blocks2.size() + blocks1.size(); states of blocks2 come first
+  std::vector<Block2> blocks2;
+  std::vector<Block1> blocks1;
+  bool empty() const { return num_states == 0; }
+};
+
+// Radiation filter states of one vessel: plain value, fixed capacity (part of State).
+struct RadiationState {
+  std::array<double, kMaxRadiationStates> x{};
+};
+
+std::string DiscretiseRadiation(const RadiationSystem& system, double dt_s, RadiationHold hold,
+                                RadiationModel* out);
+
+// mu = C_r x: the memory term (it enters the equation of motion as + mu on the left).
+Vec6 RadiationMemory(const RadiationModel& model, const RadiationState& state) noexcept;
+
+// The radiation memory force on the vessel at V's origin, in V: -mu. Depends on the state only
+// (no feed-through), so it is explicit at the start of the step, whatever nu is.
+inline Vec6 RadiationForce(const RadiationModel& model, const RadiationState& state) noexcept {
+  return -RadiationMemory(model, state);
+}
+
+// Advances the states over one step dt, given the body velocity nu = V_WV_V at the start and
+// at the end of the step (the zero-order hold ignores nu_end).
+void AdvanceRadiation(const RadiationModel& model, const Vec6& nu_begin, const Vec6& nu_end,
+                      RadiationState* state) noexcept;
+
+}  // namespace liftsim

@@ -1,0 +1,213 @@
+#include "liftsim/rt_core/radiation/radiation_model.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <cstring>
+#include <type_traits>
+
+#include "analytic_radiation.h"
+
+namespace liftsim {
+namespace {
+
+using testing::AnalyticDatabase;
+using testing::Grid;
+using Cd = std::complex<double>;
+
+static_assert(std::is_trivially_copyable_v<RadiationState>, "State must stay a plain value");
+
+RadiationSystem FitAnalytic(RadiationFitReport* report, bool with_a_inf = true) {
+  const HydroDatabase db = AnalyticDatabase(Grid(0.05, 5.0, 0.05), with_a_inf);
+  RadiationFitOptions o;
+  o.rational.target_error = 1e-4;
+  o.ogilvie.retardation.tail.exponent = 2.0;
+  o.ogilvie.retardation.tail.end_factor = 200.0;
+  RadiationSystem sys;
+  const std::string err = FitRadiationSystem(db, o, &sys, report);
+  EXPECT_EQ(err, "");
+  return sys;
+}
+
+TEST(RadiationModel, FitSelectsSignificantPairsAndRecoversOrders) {
+  RadiationFitReport rep;
+  const RadiationSystem sys = FitAnalytic(&rep);
+  int fitted = 0;
+  for (const RadiationPairReport& p : rep.pairs) {
+    if (p.row == 5 && p.col == 5) {
+      EXPECT_FALSE(p.fitted) << "negligible yaw damping gets no states";
+      continue;
+    }
+    if (!p.fitted) continue;
+    ++fitted;
+    EXPECT_LT(p.error, 1e-4) << rep.Summary();
+    if (p.row == 2) EXPECT_EQ(p.order, 4);
+    if (p.row == 3 && p.col == 3) EXPECT_EQ(p.order, 2);
+  }
+  EXPECT_EQ(fitted, 4);             // 22, 24, 33, 44
+  EXPECT_EQ(sys.pairs.size(), 5u);  // 24 used for 42 too
+  EXPECT_EQ(sys.num_states(), 2 + 2 + 2 + 4 + 2);
+  EXPECT_EQ(rep.num_states, sys.num_states());
+  const CMat6 k = sys.FrequencyResponse(0.9);
+  EXPECT_NEAR(std::abs(k(2, 2) - testing::HeaveKernel().K(0.9)), 0.0,
+              1e-4 * std::abs(testing::HeaveKernel().K(0.9)));
+  EXPECT_EQ(k(1, 3), k(3, 1));
+}
+
+TEST(RadiationModel, FitWithoutInfiniteAddedMassUsesOgilvie) {
+  RadiationFitReport rep;
+  const RadiationSystem sys = FitAnalytic(&rep, false);
+  EXPECT_TRUE(rep.a_inf_estimated);
+  EXPECT_NEAR(rep.a_inf(2, 2), 3.0e6, 0.01 * 3.0e6);
+  EXPECT_NEAR(rep.a_inf(3, 3), 4.0e8, 0.01 * 4.0e8);
+  EXPECT_GT(sys.num_states(), 0);
+}
+
+TEST(RadiationModel, ChecksOnTheAnalyticFit) {
+  RadiationFitReport rep;
+  const RadiationSystem sys = FitAnalytic(&rep);
+  const RadiationChecks c = CheckRadiationSystem(sys);
+  EXPECT_TRUE(c.stable);
+  EXPECT_LT(c.max_pole_real, 0.0);
+  EXPECT_TRUE(c.strictly_proper);
+  EXPECT_TRUE(c.zero_at_origin) << c.max_k0_relative;
+  EXPECT_TRUE(c.passive) << c.min_damping_relative << " at " << c.worst_omega;
+  // The dense realisation agrees: eig(A) < 0, K(0) = -C A^-1 B = 0, and its frequency response.
+  Eigen::MatrixXd a, b, cm;
+  RealiseStateSpace(sys, &a, &b, &cm);
+  EXPECT_LT(a.eigenvalues().real().maxCoeff(), 0.0);
+  const Eigen::MatrixXd k0 = -cm * a.partialPivLu().solve(b);
+  EXPECT_LT(k0.cwiseAbs().maxCoeff(), 1e-9 * std::abs(testing::RollKernel().K(0.9)));
+  const double w = 1.3;
+  const Eigen::MatrixXcd kw =
+      cm.cast<Cd>() * (Cd(0.0, w) * Eigen::MatrixXcd::Identity(a.rows(), a.rows()) - a.cast<Cd>())
+                          .partialPivLu()
+                          .solve(b.cast<Cd>());
+  const CMat6 kp = sys.FrequencyResponse(w);
+  EXPECT_LT((kw - kp).cwiseAbs().maxCoeff(), 1e-9 * kp.cwiseAbs().maxCoeff());
+}
+
+TEST(RadiationModel, ImportFromDenseStateSpaceRoundTrips) {
+  RadiationFitReport rep;
+  const RadiationSystem sys = FitAnalytic(&rep);
+  Eigen::MatrixXd a, b, c;
+  RealiseStateSpace(sys, &a, &b, &c);
+  // Scramble the basis: T^-1 A T etc. is the same system.
+  Eigen::MatrixXd t = Eigen::MatrixXd::Identity(a.rows(), a.rows());
+  for (int i = 0; i + 1 < a.rows(); ++i)
+    t(i, i + 1) = 0.3;
+  const Eigen::MatrixXd ti = t.inverse();
+  RadiationSystem back;
+  ASSERT_EQ(RadiationSystemFromStateSpace(ti * a * t, ti * b, c * t, &back), "");
+  // K24 and K42 share their poles (a repeated eigenvalue): the eigenvectors of that eigenspace
+  // mix the two pairs, so those modes are repeated in both (same transfer function, more states).
+  EXPECT_GE(back.num_states(), sys.num_states());
+  EXPECT_LE(back.num_states(), sys.num_states() + 4);
+  for (double w : {0.2, 0.9, 3.0}) {
+    const CMat6 k1 = sys.FrequencyResponse(w);
+    const CMat6 k2 = back.FrequencyResponse(w);
+    EXPECT_LT((k1 - k2).cwiseAbs().maxCoeff(), 1e-8 * k1.cwiseAbs().maxCoeff()) << w;
+  }
+  Eigen::MatrixXd unstable = a;
+  unstable(0, 0) = 0.1;
+  unstable(1, 1) = 0.1;
+  EXPECT_NE(RadiationSystemFromStateSpace(unstable, b, c, &back), "");
+}
+
+// Steady state of the discrete model under nu_j = sin(w t) vs Re/Im of K(iw).
+double SteadyStateError(const RadiationSystem& sys, RadiationHold hold, double dt, double w) {
+  RadiationModel m;
+  EXPECT_EQ(DiscretiseRadiation(sys, dt, hold, &m), "");
+  RadiationState x;
+  const CMat6 k = sys.FrequencyResponse(w);
+  double max_err = 0.0;
+  double max_ref = 0.0;
+  const int steps = static_cast<int>(std::round(120.0 / dt));
+  for (int n = 0; n < steps; ++n) {
+    const double t = n * dt;
+    Vec6 nb = Vec6::Zero();
+    Vec6 ne = Vec6::Zero();
+    nb(2) = std::sin(w * t);
+    ne(2) = std::sin(w * (t + dt));
+    AdvanceRadiation(m, nb, ne, &x);
+    if (t + dt > 80.0) {
+      // mu(t) = Im{K(iw) e^{iwt}} for nu = Im{e^{iwt}}
+      const double ref = (k(2, 2) * std::exp(Cd(0.0, w * (t + dt)))).imag();
+      max_err = std::max(max_err, std::abs(RadiationMemory(m, x)(2) - ref));
+      max_ref = std::max(max_ref, std::abs(ref));
+    }
+  }
+  return max_err / max_ref;
+}
+
+TEST(RadiationModel, DiscretisationMatchesFrequencyResponse) {
+  RadiationFitReport rep;
+  const RadiationSystem sys = FitAnalytic(&rep);
+  // First-order hold: O(dt^2); zero-order hold: O(dt) (a half-step delay).
+  const double foh = SteadyStateError(sys, RadiationHold::kFirstOrder, 0.05, 0.8);
+  const double zoh = SteadyStateError(sys, RadiationHold::kZeroOrder, 0.05, 0.8);
+  EXPECT_LT(foh, 2e-3);
+  EXPECT_LT(zoh, 5e-2);
+  EXPECT_LT(foh, 0.2 * zoh);
+  EXPECT_LT(SteadyStateError(sys, RadiationHold::kFirstOrder, 0.01, 0.8), 1e-4);
+}
+
+TEST(RadiationModel, StepResponseIsTheIntegralOfTheImpulseResponse) {
+  RadiationFitReport rep;
+  const RadiationSystem sys = FitAnalytic(&rep);
+  RadiationModel m;
+  const double dt = 0.01;
+  ASSERT_EQ(DiscretiseRadiation(sys, dt, RadiationHold::kFirstOrder, &m), "");
+  RadiationState x;
+  Vec6 nu = Vec6::Zero();
+  nu(3) = 1.0;  // unit roll rate from t = 0
+  const testing::AnalyticKernel roll = testing::RollKernel();
+  double max_err = 0.0;
+  for (int n = 1; n <= 2000; ++n) {
+    AdvanceRadiation(m, nu, nu, &x);
+    max_err = std::max(max_err, std::abs(RadiationMemory(m, x)(3) - roll.Step(n * dt)));
+  }
+  // Exact for a constant input up to the fit error (1e-4 of the response peak).
+  EXPECT_LT(max_err, 2e-4 * roll.terms[0].b / roll.terms[0].w0);
+  EXPECT_EQ(RadiationForce(m, x), -RadiationMemory(m, x));
+}
+
+TEST(RadiationModel, CapacityAndInputErrors) {
+  RadiationSystem big;
+  RadiationPair p;
+  p.row = p.col = 2;
+  for (int i = 0; i < kMaxRadiationStates / 2 + 1; ++i)
+    p.k.terms.push_back({-1.0, 1.0 + i, 1.0, 0.0});
+  big.pairs.push_back(p);
+  RadiationModel m;
+  EXPECT_NE(DiscretiseRadiation(big, 0.01, RadiationHold::kFirstOrder, &m), "");
+  RadiationSystem ok;
+  ok.pairs.push_back({2, 2, {{{-1.0, 1.0, 1.0, 0.0}}}});
+  EXPECT_NE(DiscretiseRadiation(ok, 0.0, RadiationHold::kFirstOrder, &m), "");
+  ok.pairs[0].k.terms[0].re = 0.5;
+  EXPECT_NE(DiscretiseRadiation(ok, 0.01, RadiationHold::kFirstOrder, &m), "");
+  HydroDatabase empty;
+  RadiationSystem sys;
+  EXPECT_NE(FitRadiationSystem(empty, {}, &sys), "");
+}
+
+TEST(RadiationModel, UpdateIsDeterministic) {
+  RadiationFitReport rep;
+  const RadiationSystem sys = FitAnalytic(&rep);
+  RadiationModel m;
+  ASSERT_EQ(DiscretiseRadiation(sys, 0.001, RadiationHold::kFirstOrder, &m), "");
+  RadiationState a;
+  RadiationState b;
+  for (int n = 0; n < 1000; ++n) {
+    Vec6 nu;
+    nu << std::sin(0.01 * n), 0.0, std::cos(0.02 * n), 0.1, 0.0, 0.0;
+    AdvanceRadiation(m, nu, nu, &a);
+    AdvanceRadiation(m, nu, nu, &b);
+  }
+  EXPECT_EQ(0, std::memcmp(&a, &b, sizeof a));
+}
+
+}  // namespace
+}  // namespace liftsim
