@@ -13,20 +13,6 @@ namespace {
 
 using Cd = std::complex<double>;
 
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const std::size_t mid = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid), v.end());
-  return v[mid];
-}
-
-double Quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  return v[static_cast<std::size_t>(std::lround(pos))];
-}
-
 // The lowest irregular frequency of a pair, or +inf. At an irregular frequency of a panel code the
 // added mass jumps while the damping hardly moves, whereas a physical resonance moves both alike
 // (they are a Hilbert-transform pair): a point where the second difference of w A(w) exceeds

@@ -12,7 +12,7 @@ target_sources(liftsim_rt_core PRIVATE ${LIFTSIM_WAVES_SOURCES})
 # (docs/waves.md, "Determinism"). GCC and Clang both accept the flag.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(${LIFTSIM_WAVES_SOURCES} TARGET_DIRECTORY liftsim_rt_core
-                              PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+                              PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi")
 endif()
 
 if(LIFTSIM_BUILD_TESTS)

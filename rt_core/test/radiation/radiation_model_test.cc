@@ -43,8 +43,12 @@ TEST(RadiationModel, FitSelectsSignificantPairsAndRecoversOrders) {
     if (!p.fitted) continue;
     ++fitted;
     EXPECT_LT(p.error, 1e-4) << rep.Summary();
-    if (p.row == 2) EXPECT_EQ(p.order, 4);
-    if (p.row == 3 && p.col == 3) EXPECT_EQ(p.order, 2);
+    if (p.row == 2) {
+      EXPECT_EQ(p.order, 4);
+    }
+    if (p.row == 3 && p.col == 3) {
+      EXPECT_EQ(p.order, 2);
+    }
   }
   EXPECT_EQ(fitted, 4);             // 22, 24, 33, 44
   EXPECT_EQ(sys.pairs.size(), 5u);  // 24 used for 42 too
