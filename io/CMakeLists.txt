@@ -17,6 +17,7 @@ add_library(liftsim_io
   src/feedback_frames.cc
   src/can_transmitter.cc
   src/socketcan_transmitter.cc
+  src/raw_can_socket.cc
   src/feedback_sender.cc
 )
 add_library(liftsim::io ALIAS liftsim_io)

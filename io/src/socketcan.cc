@@ -15,6 +15,7 @@
 
 #include "liftsim/io/can_frame.h"
 #include "liftsim/io/j1939.h"
+#include "raw_can_socket.h"
 
 namespace liftsim::io {
 namespace {
@@ -28,11 +29,6 @@ std::int64_t MonotonicNowNs() {
   timespec ts{};
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
-
-// strerror() is not thread-safe; the error category's message is.
-std::string ErrnoText(int e) {
-  return std::generic_category().message(e);
 }
 
 bool ValidIfaceName(const std::string& name) {
@@ -75,50 +71,15 @@ bool SocketCanReceiver::Start(std::string* error) {
     *error = "too many CAN filters (" + std::to_string(options_.pgns.size()) + ", at most 512)";
     return false;
   }
-  // The interface is looked up first (this works on any kernel), so a typo reads as such.
-  if (if_nametoindex(iface.c_str()) == 0) {
-    *error = "no such CAN interface " + iface;
-    return false;
-  }
-  const int fd = socket(PF_CAN, SOCK_RAW | SOCK_CLOEXEC, CAN_RAW);
-  if (fd < 0) {
-    const int e = errno;
-    if (e == EAFNOSUPPORT || e == EPROTONOSUPPORT) {
-      *error = "SocketCAN is not supported by this kernel (socket(PF_CAN, SOCK_RAW, CAN_RAW): " +
-               ErrnoText(e) + ")";
-    } else {
-      *error = "cannot open a CAN_RAW socket: " + ErrnoText(e);
-    }
-    return false;
-  }
-  const auto fail = [&](std::string message) {
-    *error = std::move(message);
-    close(fd);
-    return false;
-  };
-  ifreq ifr{};
-  std::memcpy(ifr.ifr_name, iface.c_str(), iface.size() + 1);
-  if (ioctl(fd, SIOCGIFINDEX, &ifr) != 0) {
-    if (errno == ENODEV) return fail("no such CAN interface " + iface);
-    return fail("SIOCGIFINDEX " + iface + ": " + ErrnoText(errno));
-  }
+  std::optional<std::vector<can_filter>> filters;  // none: every frame
   if (!options_.pgns.empty()) {
-    std::vector<can_filter> filters;
+    filters.emplace();
     for (const auto& [id, mask] : SocketCanPgnFilters(options_.pgns)) {
-      filters.push_back(can_filter{id, mask});
-    }
-    if (setsockopt(fd, SOL_CAN_RAW, CAN_RAW_FILTER, filters.data(),
-                   static_cast<socklen_t>(filters.size() * sizeof(can_filter))) != 0) {
-      return fail("CAN_RAW_FILTER on " + iface + ": " + ErrnoText(errno));
+      filters->push_back(can_filter{id, mask});
     }
   }
-  sockaddr_can address{};
-  address.can_family = AF_CAN;
-  address.can_ifindex = ifr.ifr_ifindex;
-  if (bind(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address) != 0) {
-    if (errno == ENODEV) return fail(iface + " is not a CAN interface");
-    return fail("bind " + iface + ": " + ErrnoText(errno));
-  }
+  const int fd = OpenRawCanSocket(iface, 0, filters, error);
+  if (fd < 0) return false;
   fd_ = fd;
   stop_.store(false, std::memory_order_relaxed);
   thread_ = std::thread([this] { Run(); });

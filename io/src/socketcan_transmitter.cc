@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "liftsim/io/can_transmitter.h"
+#include "raw_can_socket.h"
 
 namespace liftsim::io {
 namespace {
@@ -49,44 +50,9 @@ bool SocketCanTransmitter::Open(std::string* error) {
     *error = "bad CAN interface name '" + iface_ + "'";
     return false;
   }
-  // The interface first (works on any kernel), so a typo reads as such.
-  if (if_nametoindex(iface_.c_str()) == 0) {
-    *error = "no such CAN interface " + iface_;
-    return false;
-  }
-  const int fd = socket(PF_CAN, SOCK_RAW | SOCK_CLOEXEC | SOCK_NONBLOCK, CAN_RAW);
-  if (fd < 0) {
-    const int e = errno;
-    if (e == EAFNOSUPPORT || e == EPROTONOSUPPORT) {
-      *error = "SocketCAN is not supported by this kernel (socket(PF_CAN, SOCK_RAW, CAN_RAW): " +
-               ErrnoText(e) + ")";
-    } else {
-      *error = "cannot open a CAN_RAW socket: " + ErrnoText(e);
-    }
-    return false;
-  }
-  const auto fail = [&](std::string message) {
-    *error = std::move(message);
-    close(fd);
-    return false;
-  };
-  ifreq ifr{};
-  std::memcpy(ifr.ifr_name, iface_.c_str(), iface_.size() + 1);
-  if (ioctl(fd, SIOCGIFINDEX, &ifr) != 0) {
-    if (errno == ENODEV) return fail("no such CAN interface " + iface_);
-    return fail("SIOCGIFINDEX " + iface_ + ": " + ErrnoText(errno));
-  }
-  // Send only: no receive filter matches, so the socket's receive queue stays empty.
-  if (setsockopt(fd, SOL_CAN_RAW, CAN_RAW_FILTER, nullptr, 0) != 0) {
-    return fail("CAN_RAW_FILTER on " + iface_ + ": " + ErrnoText(errno));
-  }
-  sockaddr_can address{};
-  address.can_family = AF_CAN;
-  address.can_ifindex = ifr.ifr_ifindex;
-  if (bind(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address) != 0) {
-    if (errno == ENODEV) return fail(iface_ + " is not a CAN interface");
-    return fail("bind " + iface_ + ": " + ErrnoText(errno));
-  }
+  // Send only: an empty receive filter keeps the socket's receive queue empty.
+  const int fd = OpenRawCanSocket(iface_, SOCK_NONBLOCK, std::vector<can_filter>{}, error);
+  if (fd < 0) return false;
   fd_ = fd;
   return true;
 }
