@@ -9,7 +9,9 @@ function(liftsim_add_test)
   endif()
   set(props TIMEOUT ${T_TIMEOUT})
   if(T_LABELS)
-    list(APPEND props LABELS "${T_LABELS}")
+    # Several labels form one property value: keep their separators through the argument list.
+    string(REPLACE ";" "\\;" labels "${T_LABELS}")
+    list(APPEND props LABELS "${labels}")
   endif()
   gtest_discover_tests(${T_NAME} TEST_PREFIX "${T_NAME}." PROPERTIES ${props}
                        DISCOVERY_TIMEOUT 30)
