@@ -65,8 +65,14 @@ std::string FinalizeModel(Model* model) {
     if (!(c.wire.ea_N > 0.0)) err << "crane " << c.id << ": wire EA must be positive; ";
     if (!(c.boom_length_m > 0.0)) err << "crane " << c.id << ": boom length must be positive; ";
   }
-  for (const PayloadModel& p : model->payloads) {
+  for (PayloadModel& p : model->payloads) {
     if (!(p.mass_kg > 0.0)) err << "payload " << p.id << ": mass must be positive; ";
+    const Eigen::FullPivLU<Mat3> lu(p.I_L);
+    if (!lu.isInvertible()) {
+      err << "payload " << p.id << ": rotational inertia is singular; ";
+    } else {
+      p.I_L_inverse = lu.inverse();
+    }
   }
   std::string s = err.str();
   if (s.size() >= 2) s.resize(s.size() - 2);

@@ -134,8 +134,8 @@ void Accelerations(const Model& model, const State& state, Workspace* ws) noexce
     const PayloadModel& pm = model.payloads[j];
     const Vec3& w = state.payloads[j].w_WL_L;
     ws->a_WL_W[j] = ws->force_L_W[j] / pm.mass_kg;
-    // Euler's equations in L: I dw/dt = tau - w x I w (I diagonal-dominant, solved exactly).
-    ws->alpha_WL_L[j] = pm.I_L.ldlt().solve(ws->torque_L_L[j] - w.cross(pm.I_L * w));
+    // Euler's equations in L: I dw/dt = tau - w x I w (I^-1 computed once, by FinalizeModel).
+    ws->alpha_WL_L[j] = pm.I_L_inverse * (ws->torque_L_L[j] - w.cross(pm.I_L * w));
   }
 }
 

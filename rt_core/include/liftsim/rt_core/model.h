@@ -75,6 +75,9 @@ struct PayloadModel {
   double mass_kg = 0.0;
   Mat3 I_L = Mat3::Zero();   // rotational inertia about the CoG, in L [kg m^2]
   Vec3 p_LA = Vec3::Zero();  // wire attachment point in L [m]
+
+  // Derived by FinalizeModel().
+  Mat3 I_L_inverse = Mat3::Zero();
 };
 
 // Initial values of the state that a scenario sets; the rest follows from statics.
