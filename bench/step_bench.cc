@@ -106,7 +106,8 @@ BENCHMARK(BM_StepDatabaseVessel200Components)->Arg(0)->Arg(1)->Arg(2);
 
 // Issue 4's full OSV lift: the supply vessel from its VERES database (radiation memory, force
 // RAOs), about 100 wave components (13 frequencies x 8 directions of a JONSWAP Hs 2.5 m, Tp 7 s
-// short-crested sea), a 30 m pedestal crane with a 2-fall hook block and four slings to a 25 t
+// short-crested sea), a 30 m pedestal crane (its house, counterweight and boom as rigid bodies
+// whose driven dynamics load the vessel) with a 2-fall hook block and four slings to a 25 t
 // box, contacts (box vs the hull's deck and sides) at 1 ms. arg 0: the box hanging 15 m above
 // the deck (the contact pair is far: only its bounding-box test runs); arg 1: the box resting
 // on the deck, slings just taut (4 Bullet points solved every step).
@@ -121,6 +122,12 @@ void BM_StepFullOsvLift(benchmark::State& bench) {
   crane.boom_length_m = 30.0;
   crane.slew = {0.1, 0.1, 0.0, 0.0, false};
   crane.luff = {0.05, 0.05, 0.1, 1.5, true};
+  crane.structure.house = {30e3, liftsim::Vec3(8.0, 6.0, 5.0), liftsim::Vec3(-1.0, 0.0, 2.5)};
+  crane.structure.counterweight = {20e3, liftsim::Vec3(2.0, 5.0, 3.0),
+                                   liftsim::Vec3(-5.0, 0.0, 2.0)};
+  crane.structure.boom_mass_kg = 20e3;
+  crane.structure.boom_width_m = 2.0;
+  crane.structure.boom_depth_m = 2.5;
   const liftsim::Vec3 size(4.0, 4.0, 2.0);
   crane.rigging = liftsim::rigging::MakeFourSlingRigging(
       liftsim::rigging::MakeWinch(0.5, 0.5, 2.0, 200.0), 2.6e8, 0.02 * 2.6e8, 2, 2000.0, size, 6.0,

@@ -6,6 +6,7 @@ add_library(liftsim_rt_core
   src/box_hull.cc
   src/drive.cc
   src/crane_kinematics.cc
+  src/crane_structure.cc
   src/wire.cc
   src/vessel_dynamics.cc
   src/step.cc
@@ -20,7 +21,7 @@ target_include_directories(liftsim_rt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
 target_link_libraries(liftsim_rt_core PUBLIC Eigen3::Eigen Threads::Threads)
 
 if(LIFTSIM_BUILD_TESTS)
-  foreach(t spatial latency_histogram spsc_ring model box_hull drive crane_kinematics wire
+  foreach(t spatial latency_histogram spsc_ring model box_hull drive crane_kinematics crane_structure wire
             vessel_dynamics step initial_state hanging_statics model_contacts state_hash executive)
     liftsim_add_test(NAME rt_core_${t}_test SOURCES test/${t}_test.cc LIBS liftsim::rt_core
                      LABELS unit)

@@ -108,6 +108,7 @@ State MakeInitialState(const Model& model) {
     CraneState& cs = state.cranes[i];
     cs.slew.position = model.initial.cranes[i].slew_rad;
     cs.luff.position = model.initial.cranes[i].luff_rad;
+    cs.jib.position = model.initial.cranes[i].jib_rad;
     cs.rigging.winch.paid_out_m = model.initial.cranes[i].paid_out_m;
   }
   for (std::size_t k = 0; k < model.vessels.size(); ++k) {

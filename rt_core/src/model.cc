@@ -1,5 +1,6 @@
 #include "liftsim/rt_core/model.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <cmath>
 #include <sstream>
@@ -7,6 +8,7 @@
 #include "liftsim/rt_core/capacity.h"
 #include "liftsim/rt_core/contact/collision_world.h"
 #include "liftsim/rt_core/crane_kinematics.h"
+#include "liftsim/rt_core/crane_structure.h"
 #include "liftsim/rt_core/hanging_statics.h"
 #include "liftsim/rt_core/rigging/check.h"
 #include "liftsim/rt_core/rigging/rigging_loads.h"
@@ -38,10 +40,11 @@ void ComputeStaticTensions(Model* model) {
     CraneState& cs = state.cranes[i];
     cs.slew.position = model->initial.cranes[i].slew_rad;
     cs.luff.position = model->initial.cranes[i].luff_rad;
+    cs.jib.position = model->initial.cranes[i].jib_rad;
     // A "just taut" start (<= 0) has no length yet: the statics use the upper hook limit's.
     cs.rigging.winch.paid_out_m =
         std::max(model->initial.cranes[i].paid_out_m, crane.rigging.winch.min_paid_out_m);
-    const Vec3 p_VT = crane.X_VC * BoomTipInBase(crane, cs).p_CT;
+    const Vec3 p_VT = crane.X_VC * HoistTipInBase(crane, cs).p_CT;
     if (crane.vessel_index < 0) {
       p_WT[i] = p_VT;
     } else {
@@ -62,6 +65,46 @@ void ComputeStaticTensions(Model* model) {
                               crane.payload_index >= 0 ? &payload : nullptr, model->gravity_mps2,
                               &loads);
     crane.rigging.monitor.static_tension_N = loads.tension_N;
+  }
+}
+
+// The vessel's mass properties describe it with its cranes in their initial configuration; the
+// cranes' bodies move with their own dynamics, so the hull keeps the rest:
+//   M_hull = M_RB - sum_k I_C,k(q_0),   M_hull + A must stay positive definite.
+void TakeCranesOutOfTheHulls(Model* model, std::ostringstream& err) {
+  for (VesselModel& v : model->vessels) {
+    v.crane_reference_inertia_V = crane::SpatialInertia{};
+    v.num_cranes = 0;
+  }
+  const int nc = std::min(static_cast<int>(model->cranes.size()), kMaxCranes);
+  const int nv = static_cast<int>(model->vessels.size());
+  for (int i = 0; i < nc && i < static_cast<int>(model->initial.cranes.size()); ++i) {
+    CraneModel& c = model->cranes[i];
+    CraneState cs;
+    cs.slew.position = model->initial.cranes[i].slew_rad;
+    cs.luff.position = model->initial.cranes[i].luff_rad;
+    cs.jib.position = model->initial.cranes[i].jib_rad;
+    crane::CraneData scratch;
+    c.reference_inertia =
+        c.tree.num_bodies > 0 ? CraneCompositeInertia(c, cs, &scratch) : crane::SpatialInertia{};
+    if (c.vessel_index >= 0 && c.vessel_index < nv) {
+      VesselModel& v = model->vessels[c.vessel_index];
+      v.crane_reference_inertia_V = v.crane_reference_inertia_V + c.reference_inertia;
+      ++v.num_cranes;
+    }
+  }
+  for (VesselModel& v : model->vessels) {
+    v.hull_rigid_body_mass = v.rigid_body_mass - v.crane_reference_inertia_V.Matrix();
+    v.hull_mass = v.hull_rigid_body_mass + v.added_mass;
+    if (v.crane_reference_inertia_V.mass > 0.0) {
+      const Mat6 hull = v.hull_rigid_body_mass;
+      if (!(v.mass_kg > v.crane_reference_inertia_V.mass) ||
+          Eigen::LLT<Mat6>(0.5 * (hull + hull.transpose())).info() != Eigen::Success) {
+        err << "vessel " << v.id
+            << ": its cranes' masses and inertias exceed the vessel's own (the vessel's mass "
+               "properties include its cranes); ";
+      }
+    }
   }
 }
 
@@ -154,7 +197,14 @@ std::string FinalizeModel(Model* model) {
     if (const std::string e = crane_control::CheckCraneControlModel(c.control); !e.empty()) {
       err << "crane " << c.id << ": " << e << "; ";
     }
+    if (c.has_jib && !(c.jib_length_m > 0.0)) {
+      err << "crane " << c.id << ": jib length must be positive; ";
+    }
+    if (const std::string e = BuildCraneTree(&c); !e.empty()) {
+      err << "crane " << c.id << ": " << e << "; ";
+    }
   }
+  TakeCranesOutOfTheHulls(model, err);
   if (!model->initial.payloads.empty() &&
       model->initial.payloads.size() != model->payloads.size()) {
     err << "initial payload poses must be given for every payload or none; ";
@@ -191,6 +241,20 @@ std::string FinalizeModel(Model* model) {
       const std::string e = MakeSplashZoneModel(p.shape, p.splash_params, p.mass_kg,
                                                 model->water_density_kgpm3, &p.splash);
       if (!e.empty()) err << "payload " << p.id << ": splash zone: " << e << "; ";
+    }
+    // One seabed: the contact stage's when it pairs a world shape with this payload.
+    const int body = PayloadContactBody(static_cast<int>(&p - model->payloads.data()));
+    const int num_shapes = static_cast<int>(model->contacts.shapes.size());
+    for (const contact::PairDesc& pair : model->contacts.pairs) {
+      if (pair.shape_a < 0 || pair.shape_a >= num_shapes || pair.shape_b < 0 ||
+          pair.shape_b >= num_shapes) {
+        continue;  // (reported by the contact checks above)
+      }
+      const int a = model->contacts.shapes[pair.shape_a].body;
+      const int b = model->contacts.shapes[pair.shape_b].body;
+      if ((a == kWorldContactBody && b == body) || (b == kWorldContactBody && a == body)) {
+        p.splash.seabed_contact = false;
+      }
     }
     const Eigen::FullPivLU<Mat3> lu(p.I_L);
     if (!lu.isInvertible()) {

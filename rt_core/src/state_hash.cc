@@ -61,6 +61,7 @@ std::uint64_t StateHash(const State& state) noexcept {
   for (const CraneState& c : state.cranes) {
     h.Add(c.slew);
     h.Add(c.luff);
+    h.Add(c.jib);
     const rigging::WinchState& w = c.rigging.winch;
     h.Add(w.paid_out_m);
     h.Add(w.speed_mps);

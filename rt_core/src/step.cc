@@ -6,11 +6,13 @@
 #include <string>
 
 #include "liftsim/rt_core/contact/rigid_body_inverse_mass.h"
+#include "liftsim/rt_core/crane/dynamics.h"
 #include "liftsim/rt_core/crane_control/ahc.h"
 #include "liftsim/rt_core/crane_control/hoist_control.h"
 #include "liftsim/rt_core/crane_control/lmi.h"
 #include "liftsim/rt_core/crane_control/load_chart.h"
 #include "liftsim/rt_core/crane_kinematics.h"
+#include "liftsim/rt_core/crane_structure.h"
 #include "liftsim/rt_core/drive.h"
 #include "liftsim/rt_core/rigging/monitors.h"
 #include "liftsim/rt_core/rigging/rigging_loads.h"
@@ -33,7 +35,7 @@ crane_control::TipVerticalMotion TipVertical(const CraneModel& crane, const Stat
     const VesselState& vs = state.vessels[crane.vessel_index];
     return crane_control::MeasureTipVerticalMotion(vs.X_WV, vs.V_WV_V, crane, cs);
   }
-  const TipKinematics tip = BoomTipInBase(crane, cs);
+  const TipKinematics tip = HoistTipInBase(crane, cs);
   return {(crane.X_VC * tip.p_CT).z(), (crane.X_VC.q_AB * tip.v_CT_C).z()};
 }
 
@@ -50,6 +52,7 @@ void ApplyInputs(const Model& model, const Inputs& inputs, State* state, Workspa
     cmd.ahc_enabled = cmd.ahc_enabled && crane.control.has_ahc;
     cmd.constant_tension_enabled =
         cmd.constant_tension_enabled && crane.control.has_constant_tension;
+    cmd.mops_triggered = cmd.mops_triggered && crane.control.has_mops && !cmd.emergency_stop;
     const double rope_tension = cs.rigging.monitor[rigging::kWireElement].tension_N;
     ws->radius_m[i] = crane_control::HookRadius(crane, cs);
     ws->lmi[i] = crane_control::LmiReading{};
@@ -60,15 +63,28 @@ void ApplyInputs(const Model& model, const Inputs& inputs, State* state, Workspa
                                             &cs.control.lmi);
       crane_control::ApplyLmiCutouts(ws->lmi[i], &cmd);
     }
+    // The drives follow their commands kinematically; their speed change over the step is the
+    // joint acceleration the crane's dynamics (stage 5) take as prescribed.
+    crane::JointVector& qdd = ws->qdd[i];
+    qdd.resize(crane.tree.num_dofs);
+    qdd[kSlewDof] = -cs.slew.speed;
+    qdd[kLuffDof] = -cs.luff.speed;
     UpdateDriveSpeed(crane.slew, cmd.slew, cmd.emergency_stop, model.dt_s, &cs.slew);
     UpdateDriveSpeed(crane.luff, cmd.luff, cmd.emergency_stop, model.dt_s, &cs.luff);
+    qdd[kSlewDof] = (qdd[kSlewDof] + cs.slew.speed) / model.dt_s;
+    qdd[kLuffDof] = (qdd[kLuffDof] + cs.luff.speed) / model.dt_s;
+    if (crane.has_jib) {
+      const double before = cs.jib.speed;
+      UpdateDriveSpeed(crane.jib, cmd.jib, cmd.emergency_stop, model.dt_s, &cs.jib);
+      qdd[kJibDof] = (cs.jib.speed - before) / model.dt_s;
+    }
     crane_control::HoistMeasurement m;
     m.tip = TipVertical(crane, *state, cs);
     m.paid_out_m = cs.rigging.winch.paid_out_m;
     m.paid_out_rate_mps = cs.rigging.winch.speed_mps;
     m.line_tension_N = rope_tension;
-    ws->hoist_control[i] = crane_control::HoistSpeedTarget(crane.control, crane.hoist, cmd, false,
-                                                           m, model.dt_s, &cs.control);
+    ws->hoist_control[i] = crane_control::HoistSpeedTarget(
+        crane.control, crane.hoist, cmd, cmd.mops_triggered, m, model.dt_s, &cs.control);
     // The winch's command hoists for > 0: the opposite of the paid-out rate's.
     rigging::UpdateWinchSpeed(rig.winch, rig.wire, -ws->hoist_control[i].drive_command,
                               cmd.emergency_stop, rope_tension, model.dt_s, &cs.rigging.winch);
@@ -81,7 +97,7 @@ void Kinematics(const Model& model, const State& state, Workspace* ws) noexcept 
   const int nc = Count(model.cranes.size(), kMaxCranes);
   for (int i = 0; i < nc; ++i) {
     const CraneModel& crane = model.cranes[i];
-    const TipKinematics tip = BoomTipInBase(crane, state.cranes[i]);
+    const TipKinematics tip = HoistTipInBase(crane, state.cranes[i]);
     const Vec3 p_VT = crane.X_VC * tip.p_CT;
     const Vec3 v_VT_V = crane.X_VC.q_AB * tip.v_CT_C;  // relative to V
     if (crane.vessel_index < 0) {
@@ -95,6 +111,7 @@ void Kinematics(const Model& model, const State& state, Workspace* ws) noexcept 
       ws->v_WT_W[i] = vs.X_WV.q_AB * (v_WV_V + w_WV_V.cross(p_VT) + v_VT_V);
     }
     ws->q_WB[i] = rigging::BoomPlaneRotation(ws->X_WT[i].q_AB, state.cranes[i].slew.position);
+    CraneJointState(crane, state.cranes[i], &ws->q[i], &ws->qd[i]);
   }
 }
 
@@ -195,23 +212,83 @@ void Loads(const Model& model, const State& state, Workspace* ws) noexcept {
       ws->force_L_W[crane.payload_index] += r.f_payload_W;
       ws->torque_L_L[crane.payload_index] += r.tau_payload_L;
     }
-    // The rigging pulls the boom tip: a wrench on the crane's vessel at V's origin.
-    if (crane.vessel_index >= 0) {
-      const VesselState& vs = state.vessels[crane.vessel_index];
-      const Quat q_VW = vs.X_WV.q_AB.conjugate();
-      const Vec3 f_V = q_VW * r.f_tip_W;
-      const Vec3 p_VT = q_VW * (ws->X_WT[i].p_AB - vs.X_WV.p_AB);
-      ws->wrench_V[crane.vessel_index].head<3>() += f_V;
-      ws->wrench_V[crane.vessel_index].tail<3>() += p_VT.cross(f_V);
-    }
+    // The rigging pulls the hoist tip: a force on the crane's outermost body, which its
+    // dynamics (stage 5) carry to the drives and the base.
+    const Quat q_BW = crane.vessel_index >= 0
+                          ? state.vessels[crane.vessel_index].X_WV.q_AB.conjugate()
+                          : Quat::Identity();
+    crane::BodyForces& f = ws->crane_forces[i];
+    f.fill(crane::Force::Zero());
+    crane::ForwardKinematics(crane.tree, ws->q[i], &ws->crane_data[i]);
+    crane::AddSiteForce(crane.tree, ws->crane_data[i], crane.hoist_site, q_BW * r.f_tip_W, &f);
   }
+}
+
+// Gravity in a crane's base frame: R_WV^T g_W for a crane on a vessel, g_W for a fixed one.
+Vec3 GravityInBase(const Model& model, const State& state, const CraneModel& crane) noexcept {
+  const Vec3 g_W(0.0, 0.0, -model.gravity_mps2);
+  if (crane.vessel_index < 0) return g_W;
+  return state.vessels[crane.vessel_index].X_WV.q_AB.conjugate() * g_W;
+}
+
+// Stage 5a: each crane's part in its vessel's motion (crane/dynamics.h, driven joints): the
+// composite inertia IC and the base force f0 it needs at a'_0 = 0. A fixed crane's base does
+// not move: its inverse dynamics give the torques at once.
+void CraneContributions(const Model& model, const State& state, Workspace* ws) noexcept {
+  const int nc = Count(model.cranes.size(), kMaxCranes);
+  for (int i = 0; i < nc; ++i) {
+    const CraneModel& crane = model.cranes[i];
+    const Vec3 g_B = GravityInBase(model, state, crane);
+    if (crane.vessel_index < 0) {
+      const crane::BaseMotion fixed{crane::Motion::Zero(), crane::Motion::Zero(), g_B};
+      crane::InverseDynamics(crane.tree, fixed, ws->q[i], ws->qd[i], ws->qdd[i],
+                             &ws->crane_forces[i], &ws->crane_data[i]);
+      continue;
+    }
+    const crane::Motion v_V = crane::Motion::FromVector(state.vessels[crane.vessel_index].V_WV_V);
+    crane::CraneBaseContribution(crane.tree, v_V, g_B, ws->q[i], ws->qd[i], ws->qdd[i],
+                                 &ws->crane_forces[i], &ws->crane_data[i]);
+  }
+}
+
+// Stage 5b: a vessel with cranes on board, as the floating base of their trees:
+//   (M_hull + A + sum_k IC_k) a'_0 = w - C_hull(nu) nu - (M_hull + A) a_g - sum_k f0_k
+// with w every other load and the weight of the cranes' initial configuration given back
+// (the restoring C eta balances it already): w += -[m g_V ; c x m g_V] of I_C(q_0).
+Vec6 VesselWithCranesAcceleration(const Model& model, const State& state, int k,
+                                  Workspace* ws) noexcept {
+  const VesselModel& vessel = model.vessels[k];
+  const VesselState& vs = state.vessels[k];
+  const Vec3 g_V = vs.X_WV.q_AB.conjugate() * Vec3(0.0, 0.0, -model.gravity_mps2);
+  const crane::Motion v_V = crane::Motion::FromVector(vs.V_WV_V);
+  const crane::SpatialInertia& I0 = vessel.crane_reference_inertia_V;
+  const Vec3 weight0 = I0.mass * g_V;
+  crane::FloatingBase base;
+  base.inertia = vessel.hull_mass;
+  base.bias = crane::RigidBodyBias(vessel.hull_rigid_body_mass, v_V);
+  base.wrench =
+      crane::Force::FromVector(ws->wrench_V[k]) - crane::Force{weight0, I0.com.cross(weight0)};
+  std::array<const crane::CraneData*, kMaxCranes> on_board{};
+  int n = 0;
+  const int nc = Count(model.cranes.size(), kMaxCranes);
+  for (int i = 0; i < nc; ++i)
+    if (model.cranes[i].vessel_index == k) on_board[n++] = &ws->crane_data[i];
+  const crane::Motion a = crane::SolveBaseAcceleration(base, g_V, on_board.data(), n);
+  for (int i = 0; i < nc; ++i)
+    if (model.cranes[i].vessel_index == k)
+      crane::CraneDrivenTorques(model.cranes[i].tree, a, g_V, &ws->crane_data[i]);
+  return a.ToVector();
 }
 
 // Stage 5: accelerations.
 void Accelerations(const Model& model, const State& state, Workspace* ws) noexcept {
+  CraneContributions(model, state, ws);
   const int nv = Count(model.vessels.size(), kMaxVessels);
   for (int k = 0; k < nv; ++k) {
-    ws->a_WV_V[k] = VesselAcceleration(model.vessels[k], state.vessels[k].V_WV_V, ws->wrench_V[k]);
+    ws->a_WV_V[k] =
+        model.vessels[k].num_cranes > 0
+            ? VesselWithCranesAcceleration(model, state, k, ws)
+            : VesselAcceleration(model.vessels[k], state.vessels[k].V_WV_V, ws->wrench_V[k]);
   }
   const int np = Count(model.payloads.size(), kMaxPayloads);
   for (int j = 0; j < np; ++j) {
@@ -222,7 +299,8 @@ void Accelerations(const Model& model, const State& state, Workspace* ws) noexce
       // body's added mass can exceed its own.
       //   (M_RB + A) [a_L; alpha] = [R^T F_W; tau_L - w x I w]
       const Quat& q_WL = state.payloads[j].X_WL.q_AB;
-      Mat6 m6 = ws->splash[j].added_mass_L;
+      Mat6& m6 = ws->payload_mass_L[j];
+      m6 = ws->splash[j].added_mass_L;
       m6.topLeftCorner<3, 3>() += pm.mass_kg * Mat3::Identity();
       m6.bottomRightCorner<3, 3>() += pm.I_L;
       Vec6 rhs;
@@ -243,8 +321,9 @@ void Accelerations(const Model& model, const State& state, Workspace* ws) noexce
 // V* = V + A dt, the impulses (contact/contact_solver.h) give each body a velocity change dV
 // such that no contact point approaches (or it rebounds by the restitution law), and a pose
 // correction dX that removes penetration without adding velocity. Bodies are numbered as
-// VesselContactBody / PayloadContactBody; a vessel's inverse mass includes its added mass.
-// A payload's is its dry mass (the splash zone's added mass does not take part in impacts).
+// VesselContactBody / PayloadContactBody; a vessel's inverse mass includes its added mass, and
+// so does a payload's while it is in the water (the splash zone's added mass of this step: a
+// box landing on the seabed or a submerged deck moves water with it).
 void Contacts(const Model& model, State* state, Workspace* ws) noexcept {
   ws->contact_points.count = 0;
   ws->contact_result.num_points = 0;
@@ -278,6 +357,11 @@ void Contacts(const Model& model, State* state, Workspace* ws) noexcept {
     const Mat3 R = ps.X_WL.q_AB.toRotationMatrix();
     b.X_WB = ps.X_WL;
     b.V_WB_W << ps.v_WL_W + ws->a_WL_W[j] * dt, R * (ps.w_WL_L + ws->alpha_WL_L[j] * dt);
+    if (ws->splash_active[j] && ws->splash[j].submerged_volume_m3 > 0.0) {
+      b.Minv_W =
+          contact::ExpressMassInWorld(contact::InverseMass(ws->payload_mass_L[j]), ps.X_WL.q_AB);
+      continue;
+    }
     b.Minv_W.setZero();
     b.Minv_W.topLeftCorner<3, 3>() = Mat3::Identity() / pm.mass_kg;
     b.Minv_W.bottomRightCorner<3, 3>() = R * pm.I_L_inverse * R.transpose();
@@ -336,6 +420,7 @@ void Integrate(const Model& model, const Workspace& ws, State* state) noexcept {
     const CraneModel& crane = model.cranes[i];
     IntegrateDrive(crane.slew, dt, &cs.slew);
     IntegrateDrive(crane.luff, dt, &cs.luff);
+    if (crane.has_jib) IntegrateDrive(crane.jib, dt, &cs.jib);
     rigging::IntegrateWinch(crane.rigging.winch, dt, &cs.rigging.winch);
     rigging::IntegrateHook(crane.rigging, ws.rigging[i], dt, &cs.rigging.hook);
   }
@@ -415,6 +500,16 @@ void FillOutputs(const Model& model, const State& state, const Workspace& ws,
     o.slew_rate_radps = cs.slew.speed;
     o.luff_rad = cs.luff.position;
     o.luff_rate_radps = cs.luff.speed;
+    o.jib_rad = cs.jib.position;
+    o.jib_rate_radps = cs.jib.speed;
+    const crane::CraneData& cd = ws.crane_data[i];
+    o.slew_torque_Nm = cd.tau[kSlewDof];
+    o.luff_torque_Nm = cd.tau[kLuffDof];
+    o.jib_torque_Nm = crane.has_jib ? cd.tau[kJibDof] : 0.0;
+    const crane::Force base_C =
+        crane::SpatialTransform::FromRigidTransform(crane.X_VC).ActInv(cd.wrench_on_base);
+    o.base_force_C = base_C.linear;
+    o.base_moment_C = base_C.angular;
     o.paid_out_m = cs.rigging.winch.paid_out_m;
     o.paid_out_rate_mps = cs.rigging.winch.speed_mps;
     o.tension_N = loads.tension_N[rigging::kWireElement];
@@ -506,7 +601,13 @@ void CalcOutputs(const Model& model, const State& state, const Inputs& applied, 
                  Workspace* ws) noexcept {
   Kinematics(model, state, ws);
   Environment(model, state, ws);
-  RiggingLoads(model, state, ws);
+  // The loads and accelerations of this state with the drives at constant speed (the drive
+  // torques and base loads; nothing of it changes the state).
+  const int nc = Count(model.cranes.size(), kMaxCranes);
+  for (int i = 0; i < nc; ++i)
+    ws->qdd[i].setZero(model.cranes[i].tree.num_dofs);
+  Loads(model, state, ws);
+  Accelerations(model, state, ws);
   MonitorReadings(model, state, ws);
   ws->command = applied.cranes;
   FillOutputs(model, state, *ws, outputs);

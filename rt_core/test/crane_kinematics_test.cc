@@ -19,7 +19,7 @@ TEST(CraneKinematics, TipPositionAtKnownAngles) {
   CraneState s;
   s.slew.position = std::numbers::pi / 2;
   s.luff.position = std::numbers::pi / 6;
-  const TipKinematics k = BoomTipInBase(Crane(), s);
+  const TipKinematics k = HoistTipInBase(Crane(), s);
   // Before slew: x = 1 + 20 cos 30 deg, z = 5 + 10; slewing 90 deg maps x to y.
   EXPECT_NEAR(k.p_CT.x(), 0.0, 1e-12);
   EXPECT_NEAR(k.p_CT.y(), 1.0 + 20.0 * std::cos(std::numbers::pi / 6), 1e-12);
@@ -37,8 +37,8 @@ TEST(CraneKinematics, TipVelocityMatchesFiniteDifference) {
   CraneState s2 = s;
   s2.slew.position += s.slew.speed * h;
   s2.luff.position += s.luff.speed * h;
-  const Vec3 fd = (BoomTipInBase(Crane(), s2).p_CT - BoomTipInBase(Crane(), s).p_CT) / h;
-  EXPECT_TRUE(BoomTipInBase(Crane(), s).v_CT_C.isApprox(fd, 1e-6));
+  const Vec3 fd = (HoistTipInBase(Crane(), s2).p_CT - HoistTipInBase(Crane(), s).p_CT) / h;
+  EXPECT_TRUE(HoistTipInBase(Crane(), s).v_CT_C.isApprox(fd, 1e-6));
 }
 
 }  // namespace

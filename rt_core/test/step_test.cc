@@ -247,6 +247,33 @@ TEST(StepControl, AhcSwitchIsIgnoredOnACraneWithoutAhc) {
   EXPECT_FALSE(sim.state.cranes[0].control.ahc.engaged);
 }
 
+// MOPS: while the operator's switch is on, the winch lets the load go at up to its MOPS speed
+// while the line tension is above the MOPS set point, whatever the hoist lever says; switched
+// off, the operator has the hoist again. Without MOPS fitted the switch does nothing.
+TEST(StepControl, MopsLetsTheLoadGoWhateverTheLever) {
+  Model m = testing::FixedCraneModel();
+  m.cranes[0].control.has_mops = true;
+  m.cranes[0].control.mops = {100e3, 1e-5, 0.4};  // set point well below the 490 kN load
+  Sim sim(m);
+  const double paid0 = sim.state.cranes[0].rigging.winch.paid_out_m;
+  sim.inputs.cranes[0].hoist = 1.0;  // hoisting up
+  sim.inputs.cranes[0].mops_triggered = true;
+  sim.Run(3000);
+  EXPECT_EQ(sim.out.cranes[0].hoist_mode, HoistModeOutput::kMops);
+  EXPECT_NEAR(sim.out.cranes[0].paid_out_rate_mps, 0.4, 1e-9);  // at its speed limit
+  EXPECT_GT(sim.state.cranes[0].rigging.winch.paid_out_m, paid0 + 0.5);
+  sim.inputs.cranes[0].mops_triggered = false;
+  sim.Run(3000);
+  EXPECT_EQ(sim.out.cranes[0].hoist_mode, HoistModeOutput::kOperator);
+  EXPECT_LT(sim.out.cranes[0].paid_out_rate_mps, 0.0);  // hoisting up again
+
+  Sim unfitted(testing::FixedCraneModel());
+  unfitted.inputs.cranes[0].mops_triggered = true;
+  unfitted.Run(10);
+  EXPECT_EQ(unfitted.out.cranes[0].hoist_mode, HoistModeOutput::kOperator);
+  EXPECT_FALSE(unfitted.out.cranes[0].command.mops_triggered);
+}
+
 TEST(StepRigging, EmergencyStopSetsTheWinchBrake) {
   Sim sim(testing::FixedCraneModel());
   sim.inputs.cranes[0].hoist = -1.0;

@@ -19,10 +19,13 @@ std::string CheckBox(const std::string& what, const BoxPart& b, bool mass_requir
   return {};
 }
 
+// A massless beam is allowed (the prescribed-motion algorithms take it; ForwardDynamics needs
+// mass on every moving body).
 std::string CheckBeam(const std::string& what, const BeamPart& b) {
   if (!Positive(b.length_m)) return what + ": length must be positive";
-  if (!Positive(b.mass_kg)) return what + ": mass must be positive";
-  if (!Positive(b.width_m) || !Positive(b.depth_m)) return what + ": section must be positive";
+  if (!std::isfinite(b.mass_kg) || b.mass_kg < 0.0) return what + ": mass must be non-negative";
+  if (b.mass_kg > 0.0 && (!Positive(b.width_m) || !Positive(b.depth_m)))
+    return what + ": section must be positive";
   return {};
 }
 
@@ -51,7 +54,7 @@ std::string BuildBoomCrane(const BoomCraneParams& p, CraneTree* tree) {
   *tree = CraneTree{};
   tree->id = p.id;
   const std::string who = "boom crane '" + p.id + "': ";
-  if (std::string e = CheckBox("house", p.house, true); !e.empty()) return who + e;
+  if (std::string e = CheckBox("house", p.house, false); !e.empty()) return who + e;
   if (std::string e = CheckBox("counterweight", p.counterweight, false); !e.empty()) return who + e;
   if (std::string e = CheckBeam("boom", p.boom); !e.empty()) return who + e;
   if (p.has_jib)

@@ -10,7 +10,7 @@ namespace liftsim::crane_control {
 TipVerticalMotion MeasureTipVerticalMotion(const RigidTransform& X_WV, const Vec6& V_WV_V,
                                            const CraneModel& crane,
                                            const CraneState& crane_state) noexcept {
-  const TipKinematics tip = BoomTipInBase(crane, crane_state);
+  const TipKinematics tip = HoistTipInBase(crane, crane_state);
   const Vec3 p_VT = crane.X_VC * tip.p_CT;
   const Vec3 v_V = V_WV_V.head<3>();
   const Vec3 w_V = V_WV_V.tail<3>();

@@ -84,6 +84,13 @@ std::string CheckCraneControlModel(const CraneControlModel& m) {
       if (!s.empty()) return s;
     }
   }
+  if (m.has_mops) {
+    for (const std::string& s :
+         {Positive("crane_control: mops.gain_mps_per_N", m.mops.gain_mps_per_N),
+          Positive("crane_control: mops.max_speed_mps", m.mops.max_speed_mps)}) {
+      if (!s.empty()) return s;
+    }
+  }
   if (m.has_constant_tension) {
     for (const std::string& s :
          {NonNegative("crane_control: constant_tension.set_point_N",

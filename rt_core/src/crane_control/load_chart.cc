@@ -47,7 +47,7 @@ double SafeWorkingLoad(const CraneControlModel& model, double radius_m, double h
 }
 
 double HookRadius(const CraneModel& crane, const CraneState& state) noexcept {
-  const Vec3 p_CT = BoomTipInBase(crane, state).p_CT;
+  const Vec3 p_CT = HoistTipInBase(crane, state).p_CT;
   return std::hypot(p_CT.x(), p_CT.y());
 }
 

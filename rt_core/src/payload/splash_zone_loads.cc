@@ -170,7 +170,7 @@ void ComputeSplashZoneLoads(const SplashZoneModel& model, const WaveWorkspace& w
   }
 
   // 8. Seabed.
-  if (std::isfinite(waves.water_depth_m) && waves.water_depth_m > 0.0) {
+  if (model.seabed_contact && std::isfinite(waves.water_depth_m) && waves.water_depth_m > 0.0) {
     const SeabedContactResult c = SeabedContactWrench(
         model.seabed, std::span<const Vec3>(model.p_LP.data(), model.num_contact_points), X_WL,
         state.v_WL_W, w_W, -waves.water_depth_m);

@@ -61,30 +61,39 @@ TEST(CraneBuilders, BoomCraneStructure) {
   EXPECT_EQ(FindBody(t, "counterweight"), -1);
 }
 
-// The boom tip from the tree's forward kinematics equals the closed form of the existing
-// crane_kinematics (BoomTipInBase), position and velocity, for the same geometry.
-TEST(CraneBuilders, BoomTipMatchesTheClosedFormKinematics) {
-  const BoomCraneParams p = ExampleOffshoreBoomCrane(false);
-  CraneTree t;
-  ASSERT_EQ(BuildBoomCrane(p, &t), "");
-  CraneModel crane;
-  crane.p_CF = p.p_CF;
-  crane.boom_length_m = p.boom.length_m;
-  CraneData data;
-  const int tip = FindSite(t, "boom_tip");
-  for (double slew : {-2.0, 0.0, 0.7}) {
-    for (double luff : {0.1, 0.8, 1.3}) {
-      CraneState s;
-      s.slew = {slew, 0.05};
-      s.luff = {luff, -0.02};
-      JointVector q(2), qd(2);
-      q << slew, luff;
-      qd << 0.05, -0.02;
-      ForwardVelocity(t, Motion::Zero(), q, qd, &data);
-      const TipKinematics k = BoomTipInBase(crane, s);
-      // p_VT = X_VC p_CT (the example crane's C is only translated in V).
-      EXPECT_TRUE(SitePosition(t, data, tip).isApprox(p.X_VC * k.p_CT, 1e-12));
-      EXPECT_TRUE(SiteVelocity(t, data, tip).isApprox(k.v_CT_C, 1e-12));
+// The hoist tip from the tree's forward kinematics equals the closed form of crane_kinematics
+// (HoistTipInBase), position and velocity, for the same geometry, with and without the jib.
+TEST(CraneBuilders, HoistTipMatchesTheClosedFormKinematics) {
+  for (bool with_jib : {false, true}) {
+    const BoomCraneParams p = ExampleOffshoreBoomCrane(with_jib);
+    CraneTree t;
+    ASSERT_EQ(BuildBoomCrane(p, &t), "");
+    CraneModel crane;
+    crane.p_CF = p.p_CF;
+    crane.boom_length_m = p.boom.length_m;
+    crane.has_jib = with_jib;
+    crane.jib_length_m = p.jib.length_m;
+    CraneData data;
+    const int tip = FindSite(t, "hoist");
+    for (double slew : {-2.0, 0.0, 0.7}) {
+      for (double luff : {0.1, 0.8, 1.3}) {
+        CraneState s;
+        s.slew = {slew, 0.05};
+        s.luff = {luff, -0.02};
+        s.jib = {with_jib ? -0.6 : 0.0, with_jib ? 0.03 : 0.0};
+        JointVector q(t.num_dofs), qd(t.num_dofs);
+        q.head<2>() << slew, luff;
+        qd.head<2>() << 0.05, -0.02;
+        if (with_jib) {
+          q[2] = s.jib.position;
+          qd[2] = s.jib.speed;
+        }
+        ForwardVelocity(t, Motion::Zero(), q, qd, &data);
+        const TipKinematics k = HoistTipInBase(crane, s);
+        // p_VT = X_VC p_CT (the example crane's C is only translated in V).
+        EXPECT_TRUE(SitePosition(t, data, tip).isApprox(p.X_VC * k.p_CT, 1e-12));
+        EXPECT_TRUE(SiteVelocity(t, data, tip).isApprox(k.v_CT_C, 1e-12));
+      }
     }
   }
 }
@@ -115,13 +124,28 @@ TEST(CraneBuilders, GantryStructureAndPortalInertia) {
   EXPECT_GE(FindSite(t, "hoist2"), 0);
 }
 
+// A crane given no masses (a scenario without its structure) still has its tree: massless bodies
+// transmit the hoist load to the base and its drives need only the load's torques.
+TEST(CraneBuilders, MasslessBoomCraneBuilds) {
+  CraneTree t;
+  BoomCraneParams b = ExampleOffshoreBoomCrane(true);
+  b.house.mass_kg = 0.0;
+  b.counterweight.mass_kg = 0.0;
+  b.boom.mass_kg = 0.0;
+  b.jib.mass_kg = 0.0;
+  b.boom.width_m = 0.0;  // no section needed without mass
+  ASSERT_EQ(BuildBoomCrane(b, &t), "");
+  EXPECT_EQ(TotalMass(t), 0.0);
+  EXPECT_GE(FindSite(t, "hoist"), 0);
+}
+
 TEST(CraneBuilders, RejectsBadParameters) {
   CraneTree t;
   BoomCraneParams b = ExampleOffshoreBoomCrane(true);
   b.boom.length_m = -1.0;
   EXPECT_NE(BuildBoomCrane(b, &t).find("boom: length"), std::string::npos);
   b = ExampleOffshoreBoomCrane(true);
-  b.jib.mass_kg = 0.0;
+  b.jib.mass_kg = -1.0;
   EXPECT_NE(BuildBoomCrane(b, &t).find("jib: mass"), std::string::npos);
   b = ExampleOffshoreBoomCrane(false);
   b.house.size_m.x() = 0.0;

@@ -49,7 +49,7 @@ TEST(Ahc, TipVerticalMotionMatchesFiniteDifferences) {
     const Vec3 w = V.tail<3>() * h;  // body-fixed rotation increment
     const double a = w.norm();
     if (a > 0.0) X.q_AB = X_WV.q_AB * Quat(Eigen::AngleAxisd(a, w / a));
-    return (X * (crane.X_VC * BoomTipInBase(crane, c).p_CT)).z();
+    return (X * (crane.X_VC * HoistTipInBase(crane, c).p_CT)).z();
   };
   EXPECT_NEAR(m.z_m, z_at(0.0), 1e-12);
   const double h = 1e-6;

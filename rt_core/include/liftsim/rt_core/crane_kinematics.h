@@ -1,5 +1,6 @@
 #pragma once
-// Boom-tip kinematics of a slewing, luffing boom crane.
+// Hoist-tip kinematics of a slewing, luffing boom crane, with or without a knuckle jib (the same
+// geometry as its kinematic tree, crane/crane_builders.h, in closed form).
 
 #include "liftsim/rt_core/model.h"
 #include "liftsim/rt_core/state.h"
@@ -11,8 +12,10 @@ struct TipKinematics {
   Vec3 v_CT_C = Vec3::Zero();  // its velocity relative to C, expressed in C [m/s]
 };
 
-// p_CT = Rz(slew) (p_CF + L_boom [cos(luff), 0, sin(luff)])
-// v_CT = slew_rate z x p_CT + Rz(slew) L_boom luff_rate [-sin(luff), 0, cos(luff)]
-TipKinematics BoomTipInBase(const CraneModel& crane, const CraneState& state) noexcept;
+// The tip T where the hoist rope leaves the crane: the boom tip, or the jib tip with a jib.
+// With l = luff, j = jib (0 without one), e(a) = [cos a, 0, sin a] and e'(a) = [-sin a, 0, cos a]:
+//   p_CT = Rz(slew) (p_CF + L_boom e(l) + L_jib e(l + j))
+//   v_CT = slew_rate z x p_CT + Rz(slew) (L_boom dl/dt e'(l) + L_jib (dl/dt + dj/dt) e'(l + j))
+TipKinematics HoistTipInBase(const CraneModel& crane, const CraneState& state) noexcept;
 
 }  // namespace liftsim

@@ -22,8 +22,12 @@ struct CraneCommand {
   double jib = 0.0;                       // [-1, 1], > 0: jib (knuckle) angle increases
   bool ahc_enabled = false;               // active heave compensation switched on
   bool constant_tension_enabled = false;  // constant-tension mode switched on
-  bool deadman = false;                   // the deadman button is held (io already holds the
-                                          // axes at 0 when the mapping requires it)
+  // The operator's MOPS (manual overload protection) switch is on: the winch lets the load go
+  // at the MOPS tension, whatever the hoist lever says (a load snagged on a departing deck).
+  // The emergency stop overrides it (brakes on).
+  bool mops_triggered = false;
+  bool deadman = false;  // the deadman button is held (io already holds the
+                         // axes at 0 when the mapping requires it)
 };
 
 struct Inputs {

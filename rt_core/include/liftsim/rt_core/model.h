@@ -8,6 +8,7 @@
 
 #include "liftsim/rt_core/capacity.h"
 #include "liftsim/rt_core/contact/contact_geometry.h"
+#include "liftsim/rt_core/crane/crane_builders.h"
 #include "liftsim/rt_core/crane_control/crane_control_model.h"
 #include "liftsim/rt_core/hydro_database.h"
 #include "liftsim/rt_core/payload/splash_zone_model.h"
@@ -68,7 +69,17 @@ struct VesselModel {
   std::shared_ptr<const NonlinearHydrostatics> nonlinear_hydrostatics;
 
   // Derived by FinalizeModel().
-  Mat6 rigid_body_mass = Mat6::Zero();     // M_RB at V's origin (includes the CoG offset)
+  Mat6 rigid_body_mass = Mat6::Zero();  // M_RB at V's origin (includes the CoG offset)
+  // The hull alone: M_RB less the composite inertia of the cranes on board in their initial
+  // configuration (the cranes' bodies move with their own dynamics, crane/dynamics.h), and
+  // that plus the added mass. Equal to the above for a vessel without crane masses.
+  Mat6 hull_rigid_body_mass = Mat6::Zero();
+  Mat6 hull_mass = Mat6::Zero();
+  // Those cranes' composite inertia in V in the initial configuration: the restoring C eta
+  // balances their weight there; the step adds back the weight of that configuration so that
+  // only their moves (slewing a heavy boom) heel and trim the vessel.
+  crane::SpatialInertia crane_reference_inertia_V;
+  int num_cranes = 0;                      // cranes on board
   Mat6 total_mass_inverse = Mat6::Zero();  // (M_RB + A)^-1
   Mat6 station_restoring = Mat6::Zero();   // the surge, sway and yaw rows and columns of restoring
   RadiationModel radiation;                // radiation_system discretised at the model's dt
@@ -94,10 +105,29 @@ struct WireModel {
   double ca_Ns = 0.0;  // axial damping C*A [N s] (strain-rate damping)
 };
 
-// A slewing, luffing boom crane with its hoist rigging, mounted on a vessel (or on the world when
-// vessel_index < 0). Frames: C is the crane base (on deck, z up, x along the boom at slew 0);
-// the boom foot is at p_CF; the boom tip T is at boom_length along the boom from the foot, at the
-// luff angle above C's x-y plane, after slewing about C's z axis.
+// The crane's structure as rigid bodies (crane/crane_builders.h): the machinery house and the
+// counterweight slew with the pedestal bearing; the boom (and jib) are uniform beams of the given
+// section. All masses zero (the default): a massless crane, whose drives carry only the hoist's
+// load and whose base feels only the hoist's pull. The vessel's mass properties include the
+// crane in its initial configuration (FinalizeModel takes the crane's share out of the hull's).
+struct CraneStructure {
+  crane::BoxPart house;          // centre in C [kg, m]
+  crane::BoxPart counterweight;  // centre in C (0 kg: none)
+  double boom_mass_kg = 0.0;
+  double boom_width_m = 0.0;  // section, across the boom plane
+  double boom_depth_m = 0.0;  // section, in the boom plane
+  double jib_mass_kg = 0.0;
+  double jib_width_m = 0.0;
+  double jib_depth_m = 0.0;
+};
+
+// A slewing, luffing boom crane (optionally with a knuckle jib) with its hoist rigging, mounted
+// on a vessel (or on the world when vessel_index < 0). Frames: C is the crane base (on deck, z
+// up, x along the boom at slew 0); the boom foot is at p_CF; the boom tip is at boom_length along
+// the boom from the foot, at the luff angle above C's x-y plane, after slewing about C's z axis.
+// With a jib, the jib is hinged at the boom tip (about the same axis as the boom) and the jib
+// angle is measured from the boom's line, positive folding up: the hoist's tip T is at
+// jib_length along the direction luff + jib. Without one, T is the boom tip.
 struct CraneModel {
   std::string id;
   int vessel_index = -1;
@@ -106,6 +136,10 @@ struct CraneModel {
   double boom_length_m = 0.0;
   DriveLimits slew;  // slew angle about z_C [rad], positive counter-clockwise
   DriveLimits luff;  // boom angle above horizontal [rad]
+  bool has_jib = false;
+  double jib_length_m = 0.0;
+  DriveLimits jib;  // jib angle relative to the boom line [rad]
+  CraneStructure structure;
   // Winch (speed, power, brake, hook limits), n-fall reeved hoist wire, hook block and slings to
   // the payload's padeyes, or the single wire to its attachment point (rigging/rigging_model.h).
   rigging::RiggingModel rigging;
@@ -116,6 +150,12 @@ struct CraneModel {
   // Derived by FinalizeModel(): the hoist as a rate-limited drive of the paid-out length (from
   // the winch), as the crane control laws take it.
   DriveLimits hoist;
+  // Derived by FinalizeModel(): the kinematic tree (crane/kinematic_tree.h; dofs slew, luff and
+  // jib), the site where the hoist rope leaves the tip, and the crane's composite rigid-body
+  // inertia in its base frame (V, or W) in the initial configuration.
+  crane::CraneTree tree;
+  int hoist_site = -1;
+  crane::SpatialInertia reference_inertia;
 };
 
 // A rigid payload. L's origin is at its centre of gravity.
@@ -141,6 +181,7 @@ struct InitialConditions {
     double slew_rad = 0.0;
     double luff_rad = 0.0;
     double paid_out_m = 0.0;
+    double jib_rad = 0.0;  // a crane with a knuckle jib
   };
   std::vector<Crane> cranes;  // one per CraneModel
   // A payload given a pose starts there at rest (on a deck, held by contacts), with the hook of

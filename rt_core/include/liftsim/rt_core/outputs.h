@@ -31,6 +31,18 @@ struct CraneOutputs {
   double slew_rate_radps = 0.0;
   double luff_rad = 0.0;
   double luff_rate_radps = 0.0;
+  double jib_rad = 0.0;  // knuckle jib angle to the boom line (0 without a jib)
+  double jib_rate_radps = 0.0;
+  // The drives' torques from the crane's recursive dynamics [N m]: what the slew, luff and jib
+  // motors deliver to follow the commanded motion against the structure's inertia and weight,
+  // the vessel's motion and the hoist's pull.
+  double slew_torque_Nm = 0.0;
+  double luff_torque_Nm = 0.0;
+  double jib_torque_Nm = 0.0;
+  // The crane's load on its base at the slew bearing, in the base frame C: force [N] and moment
+  // about C's origin [N m] (weight, inertia and the hoist's pull; the pedestal's design load).
+  Vec3 base_force_C = Vec3::Zero();
+  Vec3 base_moment_C = Vec3::Zero();
   double paid_out_m = 0.0;
   double paid_out_rate_mps = 0.0;  // > 0 paying out (lowering)
   double tension_N = 0.0;          // hoist rope tension (per fall): the winch's line pull

@@ -35,6 +35,7 @@ struct DriveState {
 struct CraneState {
   DriveState slew;
   DriveState luff;
+  DriveState jib;  // the knuckle jib (stays 0 without one)
   rigging::RiggingState rigging;
   crane_control::CraneControlState control;  // LMI alarms, AHC and constant-tension states
 };

@@ -9,6 +9,7 @@
 #include "liftsim/rt_core/capacity.h"
 #include "liftsim/rt_core/contact/collision_world.h"
 #include "liftsim/rt_core/contact/contact_solver.h"
+#include "liftsim/rt_core/crane/crane_data.h"
 #include "liftsim/rt_core/crane_control/hoist_control.h"
 #include "liftsim/rt_core/crane_control/lmi.h"
 #include "liftsim/rt_core/hydrostatics/pressure_wrench.h"
@@ -35,9 +36,11 @@ struct Workspace {
   std::array<double, kMaxCranes> radius_m{};       // hook radius (slew axis to boom tip) [m]
   std::array<CraneCommand, kMaxCranes> command{};  // the command after the LMI's cut-outs
   // Kinematics stage.
-  std::array<RigidTransform, kMaxCranes> X_WT{};  // boom tip pose in W (orientation = base)
-  std::array<Vec3, kMaxCranes> v_WT_W{};          // boom tip velocity in W
-  std::array<Quat, kMaxCranes> q_WB{};            // boom plane (rigging/monitors.h)
+  std::array<RigidTransform, kMaxCranes> X_WT{};    // boom tip pose in W (orientation = base)
+  std::array<Vec3, kMaxCranes> v_WT_W{};            // boom tip velocity in W
+  std::array<Quat, kMaxCranes> q_WB{};              // boom plane (rigging/monitors.h)
+  std::array<crane::JointVector, kMaxCranes> q{};   // joint positions (slew, luff, jib)
+  std::array<crane::JointVector, kMaxCranes> qd{};  // and speeds
   // Loads stage: the rigging of each crane (tensions, forces on tip, hook and payload).
   std::array<rigging::RiggingLoads, kMaxCranes> rigging{};
   std::array<Vec6, kMaxVessels> wrench_V{};      // total load on each vessel at V, in V
@@ -50,8 +53,14 @@ struct Workspace {
   std::array<Vec3, kMaxPayloads> torque_L_L{};   // total torque about the CoG, in L
   std::array<SplashZoneLoads, kMaxPayloads> splash{};  // of which the water's (zero when dry)
   std::array<bool, kMaxPayloads> splash_active{};      // near or in the water this step
-  // Accelerations stage.
+  // Accelerations stage. The cranes' recursive dynamics: each crane's joint accelerations this
+  // step (its drives' speed changes / dt, set in stage 1), the hoist's pull at its tip as a body
+  // force, and the algorithms' data (drive torques, the reaction on the base).
+  std::array<crane::JointVector, kMaxCranes> qdd{};
+  std::array<crane::BodyForces, kMaxCranes> crane_forces{};
+  std::array<crane::CraneData, kMaxCranes> crane_data{};
   std::array<Vec6, kMaxVessels> a_WV_V{};
+  std::array<Mat6, kMaxPayloads> payload_mass_L{};  // M_RB + A in the water (about the CoG, in L)
   std::array<Vec3, kMaxPayloads> a_WL_W{};
   std::array<Vec3, kMaxPayloads> alpha_WL_L{};
   // Contacts stage (when the model has contact pairs): Bullet's narrowphase, the bodies with

@@ -17,7 +17,7 @@ struct TipVerticalMotion {
 // From the vessel's pose X_WV and velocity V_WV_V (at V's origin, in V) and the crane's joints:
 //   p_WT = X_WV X_VC p_CT,
 //   v_WT_W = R_WV (v_V + w_V x p_VT + R_VC v_CT_C),  p_VT = X_VC p_CT
-// (p_CT, v_CT_C from BoomTipInBase). A fixed crane (no vessel) passes X_WV = identity, V = 0.
+// (p_CT, v_CT_C from HoistTipInBase). A fixed crane (no vessel) passes X_WV = identity, V = 0.
 TipVerticalMotion MeasureTipVerticalMotion(const RigidTransform& X_WV, const Vec6& V_WV_V,
                                            const CraneModel& crane,
                                            const CraneState& crane_state) noexcept;

@@ -93,10 +93,11 @@ struct CraneControlModel {
   SeaStateDerating derating;
   LmiModel lmi;
   AopsModel aops;
-  MopsModel mops;
   // The crane has these systems fitted: without them the operator's switches are ignored (the
-  // step clears CraneCommand::ahc_enabled / constant_tension_enabled) and their parameters are
-  // not checked.
+  // step clears CraneCommand::mops_triggered / ahc_enabled / constant_tension_enabled) and
+  // their parameters are not checked.
+  bool has_mops = false;
+  MopsModel mops;
   bool has_ahc = false;
   AhcModel ahc;
   bool has_constant_tension = false;

@@ -19,7 +19,7 @@ double SeaStateDeratingFactor(const SeaStateDerating& derating, double hs_m) noe
 double SafeWorkingLoad(const CraneControlModel& model, double radius_m, double hs_m) noexcept;
 
 // Radius: horizontal distance from the slew axis (z of C) to the boom tip,
-//   r = |(p_CT.x, p_CT.y)|, with p_CT from BoomTipInBase.
+//   r = |(p_CT.x, p_CT.y)|, with p_CT from HoistTipInBase.
 double HookRadius(const CraneModel& crane, const CraneState& state) noexcept;
 
 }  // namespace liftsim::crane_control

@@ -73,6 +73,9 @@ struct SplashZoneModel {
   double footprint_radius_m = 0.0;  // horizontal half-extent in S about the centroid's axis
   double bounding_radius_m = 0.0;   // largest distance of a vertex from the centroid
   SeabedContactParams seabed;
+  // The penalty seabed of load 8 (splash_zone_loads.h). FinalizeModel turns it off when the
+  // model's contact stage has the seabed (a world shape paired with this payload): one seabed.
+  bool seabed_contact = true;
   int num_contact_points = 0;
   std::array<Vec3, kMaxSeabedContactPoints> p_LP{};  // contact points in L
 };
