@@ -276,7 +276,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         FUZZ_CHECK(now.slew == was.slew && now.luff == was.luff && now.hoist == was.hoist &&
                    now.jib == was.jib && now.emergency_stop == was.emergency_stop &&
                    now.deadman == was.deadman && now.ahc_enabled == was.ahc_enabled &&
-                   now.constant_tension_enabled == was.constant_tension_enabled);
+                   now.constant_tension_enabled == was.constant_tension_enabled &&
+                   now.mops_triggered == was.mops_triggered);
         continue;
       }
       const double commands[4] = {now.slew, now.luff, now.hoist, now.jib};

@@ -296,7 +296,7 @@ bool UsesDbc(const io::JoystickMapping& m) {
     if (a->profile == io::JoystickProfile::kDbc) return true;
   }
   for (const io::ButtonBinding* b :
-       {&m.emergency_stop, &m.deadman, &m.ahc_toggle, &m.constant_tension_toggle}) {
+       {&m.emergency_stop, &m.deadman, &m.ahc_toggle, &m.constant_tension_toggle, &m.mops_toggle}) {
     if (b->profile == io::JoystickProfile::kDbc) return true;
   }
   return false;
@@ -318,14 +318,16 @@ void ReadCrane(const YAML::Node& node, const std::string& path, io::JoystickMapp
   }
   if (const YAML::Node buttons = node["buttons"]) {
     const std::string p = Join(path, "buttons");
-    if (CheckKeys(buttons, p, {"emergency_stop", "deadman", "ahc", "constant_tension"}, errors)) {
+    if (CheckKeys(buttons, p, {"emergency_stop", "deadman", "ahc", "constant_tension", "mops"},
+                  errors)) {
       const struct {
         const char* key;
         io::ButtonBinding* b;
       } all[] = {{"emergency_stop", &m->emergency_stop},
                  {"deadman", &m->deadman},
                  {"ahc", &m->ahc_toggle},
-                 {"constant_tension", &m->constant_tension_toggle}};
+                 {"constant_tension", &m->constant_tension_toggle},
+                 {"mops", &m->mops_toggle}};
       for (const auto& e : all) {
         if (buttons[e.key]) ReadButton(buttons[e.key], Join(p, e.key), e.b, errors);
       }

@@ -16,6 +16,7 @@ constexpr int kEstop = 0;
 constexpr int kDeadman = 1;
 constexpr int kAhc = 2;
 constexpr int kConstantTension = 3;
+constexpr int kMops = 4;
 
 }  // namespace
 
@@ -35,7 +36,7 @@ CanCommandInput::CanCommandInput(FrameSource* source, CanCommandInputConfig conf
         AddMessage(axes[i]->profile, axes[i]->pgn, axes[i]->dbc, axes[i]->source_address);
   }
   ButtonBinding* buttons[kButtons] = {&m.emergency_stop, &m.deadman, &m.ahc_toggle,
-                                      &m.constant_tension_toggle};
+                                      &m.constant_tension_toggle, &m.mops_toggle};
   for (int i = 0; i < kButtons; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
     buttons_[k] = nullptr;
@@ -255,6 +256,9 @@ void CanCommandInput::Poll(std::int64_t step, double time_s, Inputs* inputs) noe
       button[kConstantTension] == ButtonRead::kPressed) {
     constant_tension_enabled_ = !constant_tension_enabled_;
   }
+  if (previous_button_[kMops] == ButtonRead::kReleased && button[kMops] == ButtonRead::kPressed) {
+    mops_triggered_ = !mops_triggered_;
+  }
   previous_button_ = button;
 
   watchdog_trips_.store(trips, std::memory_order_relaxed);
@@ -276,6 +280,7 @@ void CanCommandInput::Poll(std::int64_t step, double time_s, Inputs* inputs) noe
   if (buttons_[kConstantTension] != nullptr) {
     command.constant_tension_enabled = constant_tension_enabled_;
   }
+  if (buttons_[kMops] != nullptr) command.mops_triggered = mops_triggered_;
 }
 
 CanCommandInputCounters CanCommandInput::counters() const noexcept {

@@ -112,6 +112,7 @@ std::string ResolveDbcBindings(const DbcDatabase& db, JoystickMapping* m) {
       {"ahc", &m->ahc_toggle.dbc, m->ahc_toggle.profile == JoystickProfile::kDbc},
       {"constant_tension", &m->constant_tension_toggle.dbc,
        m->constant_tension_toggle.profile == JoystickProfile::kDbc},
+      {"mops", &m->mops_toggle.dbc, m->mops_toggle.profile == JoystickProfile::kDbc},
   };
   for (const Named& n : all) {
     if (!n.is_dbc || n.dbc->message.empty()) continue;
@@ -134,7 +135,8 @@ std::string CheckJoystickMapping(const JoystickMapping& m) {
   } buttons[] = {{"emergency_stop", &m.emergency_stop},
                  {"deadman", &m.deadman},
                  {"ahc", &m.ahc_toggle},
-                 {"constant_tension", &m.constant_tension_toggle}};
+                 {"constant_tension", &m.constant_tension_toggle},
+                 {"mops", &m.mops_toggle}};
   for (const auto& b : buttons) {
     if (std::string e = CheckButton(*b.b); !e.empty()) return std::string(b.name) + ": " + e;
   }

@@ -401,6 +401,33 @@ TEST(CanCommandInputTest, TogglesFlipOnEachPress) {
   EXPECT_EQ(input.counters().watchdog_trips, 1u);
 }
 
+// The MOPS button toggles CraneCommand::mops_triggered on each press, like the mode switches;
+// unbound, the command's flag is left alone.
+TEST(CanCommandInputTest, MopsButtonTogglesTheTrigger) {
+  CanCommandInputConfig config = Config();
+  config.mapping.mops_toggle = BjmButton(kPgnBjm2, 5);
+  const auto b = [](std::int64_t t, std::uint8_t mops) {
+    return Bjm(kPgnBjm2, 0, 0, t, 0x33, {{5, mops}});
+  };
+  LogFrameSource source({b(0, kStatusOff), b(10 * kMs, kStatusOn), b(20 * kMs, kStatusOn),
+                         b(30 * kMs, kStatusOff), b(40 * kMs, kStatusOn)});
+  CanCommandInput input(&source, config);
+  Inputs inputs;
+  const auto c = RunSteps(&input, 0, 50, &inputs);
+  EXPECT_FALSE(c[5].mops_triggered);
+  EXPECT_TRUE(c[15].mops_triggered);
+  EXPECT_TRUE(c[25].mops_triggered);  // held: no second toggle
+  EXPECT_TRUE(c[35].mops_triggered);
+  EXPECT_FALSE(c[45].mops_triggered);  // pressed again: off
+
+  LogFrameSource unbound_source({b(0, kStatusOff), b(10 * kMs, kStatusOn)});
+  CanCommandInput unbound(&unbound_source, Config());
+  Inputs set;
+  set.cranes[0].mops_triggered = true;  // e.g. from an instructor station
+  const auto u = RunSteps(&unbound, 0, 20, &set);
+  EXPECT_TRUE(u[15].mops_triggered);
+}
+
 TEST(CanCommandInputTest, CountsIgnoredBadLengthAndUnexpectedSourceFrames) {
   TimedCanFrame short_bjm1 = Bjm(kPgnBjm1, 0.0, 0, 10 * kMs);
   short_bjm1.frame.dlc = 7;

@@ -107,7 +107,7 @@ class CanCommandInput final : public InputProvider {
 
  private:
   static constexpr int kAxes = 4;     // slew, luff, hoist, jib
-  static constexpr int kButtons = 4;  // e-stop, deadman, AHC, constant tension
+  static constexpr int kButtons = 5;  // e-stop, deadman, AHC, constant tension, MOPS
   static constexpr int kMaxMessages = kAxes + kButtons;
 
   struct Message {
@@ -138,7 +138,7 @@ class CanCommandInput final : public InputProvider {
   int message_count_ = 0;
   std::array<const AxisBinding*, kAxes> axes_{};  // into config_.mapping; null: unbound
   std::array<int, kAxes> axis_message_{};
-  std::array<const ButtonBinding*, kButtons> buttons_{};  // e-stop, deadman, AHC, CT
+  std::array<const ButtonBinding*, kButtons> buttons_{};  // e-stop, deadman, AHC, CT, MOPS
   std::array<int, kButtons> button_message_{};
 
   // Loop-thread state.
@@ -146,6 +146,7 @@ class CanCommandInput final : public InputProvider {
   std::array<ButtonRead, kButtons> previous_button_{};
   bool estop_latched_ = false;
   bool ahc_enabled_ = false;
+  bool mops_triggered_ = false;
   bool constant_tension_enabled_ = false;
 
   std::atomic<std::uint64_t> frames_consumed_{0};

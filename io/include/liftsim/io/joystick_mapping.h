@@ -97,6 +97,7 @@ struct JoystickMapping {
   ButtonBinding deadman{};                  // held: CraneCommand::deadman
   ButtonBinding ahc_toggle{};               // each press toggles CraneCommand::ahc_enabled
   ButtonBinding constant_tension_toggle{};  // each press toggles constant_tension_enabled
+  ButtonBinding mops_toggle{};              // each press toggles CraneCommand::mops_triggered
   bool deadman_required = false;            // motion only while the deadman button is held
 };
 
