@@ -54,8 +54,10 @@ constexpr double kMaxGravity_mps2 = 30.0;
 constexpr double kMinWaterDensity_kgpm3 = 900.0;
 constexpr double kMaxWaterDensity_kgpm3 = 1300.0;
 constexpr double kMaxDampingRatio = 2.0;
-constexpr double kMaxSlewDeg = 360.0;  // |slew| and |yaw| limits
-constexpr double kMaxLuffDeg = 90.0;   // |luff| limit
+constexpr double kMaxSlewDeg = 360.0;    // |slew| and |yaw| limits
+constexpr double kMaxLuffDeg = 90.0;     // |luff| limit
+constexpr double kMaxJibDeg = 180.0;     // |jib| limit (relative to the boom line)
+constexpr double kMaxPartMass_kg = 5e7;  // crane structure parts (house, boom, ...)
 constexpr double kDefaultDampingRatio = 0.05;
 constexpr double kDefaultWireDampingFactor = 0.02;  // ca_Ns = 0.02 s * ea_N
 constexpr int kMaxFalls = 16;
@@ -312,7 +314,12 @@ struct AngleDrive {
   DriveLimits limits;  // SI: rad, rad/s, rad/s^2
   double initial_rad = 0.0;
   Loc min_loc;
+  Loc max_loc;
 };
+
+// The keys of an angle drive's mapping (slew, luff, jib).
+const std::vector<std::string> kAngleDriveKeys = {"initial_deg", "min_deg", "max_deg",
+                                                  "max_speed_degps", "max_accel_degps2"};
 
 struct Hoist {
   rigging::WinchModel winch;
@@ -351,6 +358,7 @@ struct CraneEntry {
   Loc paid_out_loc;
   Loc wire_loc;
   Loc control_loc;
+  Loc structure_loc;
 };
 
 // Top-level `contacts`.
@@ -378,6 +386,15 @@ class Loader {
   CraneEntry ReadCrane(const YAML::Node& node, const std::string& path, const YAML::Mark& where);
   std::optional<AngleDrive> ReadAngleDrive(const MapReader& crane, std::string_view key,
                                            bool limits_required, double abs_limit_deg);
+  // The keys of an angle drive in its mapping `m` (which may hold more keys).
+  std::optional<AngleDrive> ReadAngleDriveKeys(const MapReader& m, bool limits_required,
+                                               double abs_limit_deg);
+  // The optional knuckle jib (its drive and length), checked against the boom's reach.
+  void ReadJib(const MapReader& crane, const std::optional<Vec3>& foot,
+               const std::optional<double>& boom, const std::optional<AngleDrive>& luff,
+               CraneEntry* out);
+  // The optional structure masses (house, counterweight, boom, jib).
+  void ReadStructure(const MapReader& crane, CraneEntry* out);
   std::optional<Hoist> ReadHoist(const MapReader& crane);
   std::optional<RiggingEntry> ReadRigging(const MapReader& crane);
   void ReadControl(const MapReader& crane, const std::optional<Hoist>& hoist,
@@ -843,32 +860,134 @@ PayloadEntry Loader::ReadPayload(const YAML::Node& node, const std::string& path
   return out;
 }
 
+// The lowest point the jib tip reaches over the luff range [luff.min, luff.max] and the jib range
+// [jib.min, jib.max], as the height above the boom foot z(l, j) = L_boom sin l + L_jib sin(l + j),
+// and where. The minimum over the rectangle lies at a corner or on an edge: at a fixed luff where
+// sin(l + j) = -1, at a fixed jib angle where dz/dl = (L_boom + L_jib cos j) cos l -
+// L_jib sin j sin l = 0 (an interior minimum would need cos l = 0, i.e. |l| = 90 deg: an edge).
+struct LowestJibTip {
+  double z = std::numeric_limits<double>::infinity();
+  double luff = 0.0;
+  double jib = 0.0;
+};
+
+LowestJibTip FindLowestJibTip(double boom_m, double jib_m, const DriveLimits& luff,
+                              const DriveLimits& jib) {
+  LowestJibTip low;
+  const auto consider = [&](double l, double j) {
+    if (l < luff.min || l > luff.max || j < jib.min || j > jib.max) return;
+    const double z = boom_m * std::sin(l) + jib_m * std::sin(l + j);
+    if (z < low.z) low = {z, l, j};
+  };
+  constexpr double kPi = std::numbers::pi;
+  for (const double l : {luff.min, luff.max}) {
+    for (const double j : {jib.min, jib.max})
+      consider(l, j);
+    for (int k = -1; k <= 1; ++k)
+      consider(l, -kPi / 2 - l + 2 * kPi * k);
+  }
+  for (const double j : {jib.min, jib.max}) {
+    const double a = boom_m + jib_m * std::cos(j);
+    const double b = jib_m * std::sin(j);
+    if (a == 0.0 && b == 0.0) continue;
+    const double l0 = std::atan2(a, b);
+    for (int k = -2; k <= 2; ++k)
+      consider(l0 + kPi * k, j);
+  }
+  return low;
+}
+
+// structure.house, structure.counterweight: a solid box. Its size and centre are needed only when
+// it has mass.
+std::optional<crane::BoxPart> ReadBoxPart(const MapReader& structure, std::string_view key) {
+  const auto m = structure.Map(key, Need::kOptional, {"mass_kg", "size_m", "center_m"});
+  if (!m) return std::nullopt;
+  const std::size_t before = m->sink()->count();
+  const auto mass = NumberIn(*m, "mass_kg", Need::kRequired, Closed(0.0, kMaxPartMass_kg));
+  const bool massive = mass && *mass > 0.0;
+  const auto size = Vector3(*m, "size_m", Need::kOptional, kPositive);
+  const auto center = Vector3(*m, "center_m", Need::kOptional);
+  for (const char* needed : {"size_m", "center_m"}) {
+    if (massive && !m->Has(needed)) {
+      m->Missing(needed, std::string(key) + " has mass_kg " + Fmt(*mass) +
+                             " > 0: its box needs size_m [x, y, z] and center_m [x, y, z] in C");
+    }
+  }
+  if (m->sink()->count() != before || !mass) return std::nullopt;
+  crane::BoxPart part;
+  part.mass_kg = *mass;
+  if (size) part.size_m = *size;
+  if (center) part.p_center_m = *center;
+  return part;
+}
+
+// structure.boom, structure.jib: a uniform beam; its section is needed only when it has mass.
+struct BeamSection {
+  double mass_kg = 0.0;
+  double width_m = 0.0;
+  double depth_m = 0.0;
+};
+
+std::optional<BeamSection> ReadBeamPart(const MapReader& structure, std::string_view key) {
+  const auto m = structure.Map(key, Need::kOptional, {"mass_kg", "width_m", "depth_m"});
+  if (!m) return std::nullopt;
+  const std::size_t before = m->sink()->count();
+  const auto mass = NumberIn(*m, "mass_kg", Need::kRequired, Closed(0.0, kMaxPartMass_kg));
+  const bool massive = mass && *mass > 0.0;
+  const auto width = NumberIn(*m, "width_m", Need::kOptional, kPositive);
+  const auto depth = NumberIn(*m, "depth_m", Need::kOptional, kPositive);
+  for (const char* needed : {"width_m", "depth_m"}) {
+    if (massive && !m->Has(needed)) {
+      m->Missing(needed, std::string(key) + " has mass_kg " + Fmt(*mass) +
+                             " > 0: its section needs width_m and depth_m");
+    }
+  }
+  if (m->sink()->count() != before || !mass) return std::nullopt;
+  return BeamSection{*mass, width.value_or(0.0), depth.value_or(0.0)};
+}
+
+// Tonnes for messages: whole tonnes from 100 t (no exponent), else 4 significant digits.
+std::string Tonnes(double kg) {
+  const double t = kg / 1e3;
+  return std::abs(t) >= 100 ? std::to_string(std::llround(t)) : Approx(t);
+}
+
+// The mass of a crane's structure (0 for a massless crane).
+double StructureMass_kg(const CraneModel& c) {
+  const CraneStructure& s = c.structure;
+  return s.house.mass_kg + s.counterweight.mass_kg + s.boom_mass_kg +
+         (c.has_jib ? s.jib_mass_kg : 0.0);
+}
+
 std::optional<AngleDrive> Loader::ReadAngleDrive(const MapReader& crane, std::string_view key,
                                                  bool limits_required, double abs_limit_deg) {
-  const auto m =
-      crane.Map(key, Need::kRequired,
-                {"initial_deg", "min_deg", "max_deg", "max_speed_degps", "max_accel_degps2"});
+  const auto m = crane.Map(key, Need::kRequired, kAngleDriveKeys);
   if (!m) return std::nullopt;
+  return ReadAngleDriveKeys(*m, limits_required, abs_limit_deg);
+}
+
+std::optional<AngleDrive> Loader::ReadAngleDriveKeys(const MapReader& m, bool limits_required,
+                                                     double abs_limit_deg) {
   const std::size_t before = sink_->count();
   const Range angles = Closed(-abs_limit_deg, abs_limit_deg);
-  const auto initial = NumberIn(*m, "initial_deg", Need::kRequired, angles);
+  const auto initial = NumberIn(m, "initial_deg", Need::kRequired, angles);
   const Need limit_need = limits_required ? Need::kRequired : Need::kOptional;
-  const auto lo = NumberIn(*m, "min_deg", limit_need, angles);
-  const auto hi = NumberIn(*m, "max_deg", limit_need, angles);
-  if (!limits_required && m->Has("min_deg") != m->Has("max_deg")) {
-    m->Missing(m->Has("min_deg") ? "max_deg" : "min_deg",
-               "min_deg and max_deg are given together, or neither for unlimited rotation");
+  const auto lo = NumberIn(m, "min_deg", limit_need, angles);
+  const auto hi = NumberIn(m, "max_deg", limit_need, angles);
+  if (!limits_required && m.Has("min_deg") != m.Has("max_deg")) {
+    m.Missing(m.Has("min_deg") ? "max_deg" : "min_deg",
+              "min_deg and max_deg are given together, or neither for unlimited rotation");
   }
   if (lo && hi) {
     if (!(*lo < *hi)) {
-      m->Error("max_deg", "must be greater than min_deg (" + Fmt(*lo) + ") (got " + Fmt(*hi) + ")");
+      m.Error("max_deg", "must be greater than min_deg (" + Fmt(*lo) + ") (got " + Fmt(*hi) + ")");
     } else if (initial && (*initial < *lo || *initial > *hi)) {
-      m->Error("initial_deg", "must be within [min_deg, max_deg] = [" + Fmt(*lo) + ", " + Fmt(*hi) +
-                                  "] (got " + Fmt(*initial) + ")");
+      m.Error("initial_deg", "must be within [min_deg, max_deg] = [" + Fmt(*lo) + ", " + Fmt(*hi) +
+                                 "] (got " + Fmt(*initial) + ")");
     }
   }
-  const auto speed = NumberIn(*m, "max_speed_degps", Need::kRequired, kPositive);
-  const auto accel = NumberIn(*m, "max_accel_degps2", Need::kRequired, kPositive);
+  const auto speed = NumberIn(m, "max_speed_degps", Need::kRequired, kPositive);
+  const auto accel = NumberIn(m, "max_accel_degps2", Need::kRequired, kPositive);
   if (sink_->count() != before || !initial || !speed || !accel) return std::nullopt;
   AngleDrive d;
   d.initial_rad = *initial * kRadPerDeg;
@@ -879,8 +998,66 @@ std::optional<AngleDrive> Loader::ReadAngleDrive(const MapReader& crane, std::st
     d.limits.min = *lo * kRadPerDeg;
     d.limits.max = *hi * kRadPerDeg;
   }
-  d.min_loc = LocOf(*m, "min_deg");
+  d.min_loc = LocOf(m, "min_deg");
+  d.max_loc = LocOf(m, "max_deg");
   return d;
+}
+
+void Loader::ReadJib(const MapReader& crane, const std::optional<Vec3>& foot,
+                     const std::optional<double>& boom, const std::optional<AngleDrive>& luff,
+                     CraneEntry* out) {
+  std::vector<std::string> keys = kAngleDriveKeys;
+  keys.emplace_back("length_m");
+  const auto m = crane.Map("jib", Need::kOptional, std::move(keys));
+  if (!m) return;
+  const auto length = NumberIn(*m, "length_m", Need::kRequired, kPositive);
+  const auto drive = ReadAngleDriveKeys(*m, true, kMaxJibDeg);
+  if (!length || !drive) return;
+  CraneModel& c = out->crane;
+  c.has_jib = true;
+  c.jib_length_m = *length;
+  c.jib = drive->limits;
+  out->initial.jib_rad = drive->initial_rad;
+  // Like the boom tip, the jib tip must stay above the crane base plane over the whole luff and
+  // jib ranges (a boom tip below it is reported at luff.min_deg).
+  if (!foot || !boom || !luff || foot->z() + *boom * std::sin(luff->limits.min) <= 0) return;
+  const LowestJibTip low = FindLowestJibTip(*boom, *length, luff->limits, c.jib);
+  const double tip_z = foot->z() + low.z;
+  if (tip_z > 0) return;
+  const Loc& at = low.jib == c.jib.max ? drive->max_loc : drive->min_loc;
+  sink_->Add(at.mark, at.key,
+             "at luff " + Approx(low.luff / kRadPerDeg) + " deg and jib " +
+                 Approx(low.jib / kRadPerDeg) + " deg the jib tip is " + Approx(-tip_z) +
+                 " m below the crane base (boom_foot_m z + boom_length_m * sin(luff) + "
+                 "jib.length_m * sin(luff + jib) must be > 0 over the luff and jib ranges); "
+                 "narrow the jib's range or raise luff.min_deg");
+}
+
+void Loader::ReadStructure(const MapReader& crane, CraneEntry* out) {
+  const auto m = crane.Map("structure", Need::kOptional, {"house", "counterweight", "boom", "jib"});
+  if (!m) return;
+  out->structure_loc = LocOf(crane, "structure");
+  CraneStructure& s = out->crane.structure;
+  if (const auto house = ReadBoxPart(*m, "house")) s.house = *house;
+  if (const auto counterweight = ReadBoxPart(*m, "counterweight")) s.counterweight = *counterweight;
+  if (const auto boom = ReadBeamPart(*m, "boom")) {
+    s.boom_mass_kg = boom->mass_kg;
+    s.boom_width_m = boom->width_m;
+    s.boom_depth_m = boom->depth_m;
+  }
+  if (!m->Has("jib")) return;
+  if (!crane.Has("jib")) {
+    m->Error("jib",
+             "structure.jib is the knuckle jib's mass and section, and this crane has no jib: add "
+             "jib: {length_m, initial_deg, min_deg, max_deg, max_speed_degps, max_accel_degps2}, "
+             "or remove structure.jib");
+    return;
+  }
+  if (const auto jib = ReadBeamPart(*m, "jib")) {
+    s.jib_mass_kg = jib->mass_kg;
+    s.jib_width_m = jib->width_m;
+    s.jib_depth_m = jib->depth_m;
+  }
 }
 
 std::optional<Hoist> Loader::ReadHoist(const MapReader& crane) {
@@ -970,8 +1147,9 @@ std::optional<RiggingEntry> Loader::ReadRigging(const MapReader& crane) {
 
 void Loader::ReadControl(const MapReader& crane, const std::optional<Hoist>& hoist,
                          crane_control::CraneControlModel* control) {
-  const auto m = crane.Map("control", Need::kOptional,
-                           {"load_chart", "derating", "lmi", "aops", "ahc", "constant_tension"});
+  const auto m =
+      crane.Map("control", Need::kOptional,
+                {"load_chart", "derating", "lmi", "aops", "mops", "ahc", "constant_tension"});
   if (!m) return;
   const std::size_t before = sink_->count();
   crane_control::CraneControlModel c;
@@ -1042,6 +1220,14 @@ void Loader::ReadControl(const MapReader& crane, const std::optional<Hoist>& hoi
     c.aops.max_render_speed_mps =
         NumberIn(*a, "max_render_speed_mps", Need::kRequired, kPositive).value_or(0.0);
   }
+  if (const auto a =
+          m->Map("mops", Need::kOptional, {"set_point_N", "gain_mps_per_N", "max_speed_mps"})) {
+    c.has_mops = true;
+    c.mops.set_point_N = NumberIn(*a, "set_point_N", Need::kRequired, kNonNegative).value_or(0.0);
+    c.mops.gain_mps_per_N =
+        NumberIn(*a, "gain_mps_per_N", Need::kRequired, kPositive).value_or(0.0);
+    c.mops.max_speed_mps = NumberIn(*a, "max_speed_mps", Need::kRequired, kPositive).value_or(0.0);
+  }
   // A hoist's line speed and acceleration bound what the control systems may ask of it.
   auto within_hoist = [&](const MapReader& sub, std::string_view key, double v, double limit,
                           const char* hoist_key) {
@@ -1107,8 +1293,8 @@ CraneEntry Loader::ReadCrane(const YAML::Node& node, const std::string& path,
   out.path = path;
   const std::size_t before = sink_->count();
   const MapReader m(sink_, node, path, where,
-                    {"id", "vessel", "base", "boom_foot_m", "boom_length_m", "slew", "luff",
-                     "hoist", "wire", "rigging", "control", "payload"});
+                    {"id", "vessel", "base", "boom_foot_m", "boom_length_m", "slew", "luff", "jib",
+                     "structure", "hoist", "wire", "rigging", "control", "payload"});
   if (!m.valid()) return out;
   CraneModel& c = out.crane;
   if (const auto id = ReadId(m, "crane")) out.id = c.id = *id;
@@ -1130,7 +1316,8 @@ CraneEntry Loader::ReadCrane(const YAML::Node& node, const std::string& path,
     c.slew = slew->limits;
     out.initial.slew_rad = slew->initial_rad;
   }
-  if (const auto luff = ReadAngleDrive(m, "luff", true, kMaxLuffDeg)) {
+  const auto luff = ReadAngleDrive(m, "luff", true, kMaxLuffDeg);
+  if (luff) {
     c.luff = luff->limits;
     out.initial.luff_rad = luff->initial_rad;
     if (foot && boom) {
@@ -1147,6 +1334,8 @@ CraneEntry Loader::ReadCrane(const YAML::Node& node, const std::string& path,
       }
     }
   }
+  ReadJib(m, foot, boom, luff, &out);
+  ReadStructure(m, &out);
   out.hoist = ReadHoist(m);
   if (out.hoist) {
     c.rigging.winch = out.hoist->winch;
@@ -1240,12 +1429,18 @@ void Loader::CheckCraneAgainstVessel(const CraneEntry& c, const VesselEntry& v) 
   }
 }
 
-// The boom tip at the crane's initial slew and luff, in V (in W for a fixed crane).
+// The hoist's tip (the boom tip, or the jib tip with a knuckle jib) at the crane's initial slew,
+// luff and jib angles, in V (in W for a fixed crane).
 Vec3 InitialTip_V(const CraneEntry& c) {
   const CraneModel& k = c.crane;
   const Quat q_slew(Eigen::AngleAxisd(c.initial.slew_rad, Vec3::UnitZ()));
   const double luff = c.initial.luff_rad;
-  const Vec3 p_CT = q_slew * (k.p_CF + k.boom_length_m * Vec3(std::cos(luff), 0.0, std::sin(luff)));
+  Vec3 p_FT = k.boom_length_m * Vec3(std::cos(luff), 0.0, std::sin(luff));
+  if (k.has_jib) {
+    const double a = luff + c.initial.jib_rad;
+    p_FT += k.jib_length_m * Vec3(std::cos(a), 0.0, std::sin(a));
+  }
+  const Vec3 p_CT = q_slew * (k.p_CF + p_FT);
   return k.X_VC * p_CT;  // X_VC is a yaw about z: V's vertical is C's vertical
 }
 
@@ -1649,6 +1844,25 @@ std::optional<Model> Loader::Load(const YAML::Node& doc, std::string* descriptio
     model.cranes.push_back(c.crane);  // its rigging built against its payload
     model.initial.cranes.push_back(c.initial);
   }
+  // A vessel's mass includes its cranes: their structures must weigh less than it (reported at
+  // the last crane on it with a structure; FinalizeModel checks the inertias too).
+  for (std::size_t k = 0; k < model.vessels.size(); ++k) {
+    double cranes_kg = 0.0;
+    const CraneEntry* last = nullptr;
+    for (const CraneEntry& c : cranes) {
+      if (c.crane.vessel_index != static_cast<int>(k) || StructureMass_kg(c.crane) <= 0.0) continue;
+      cranes_kg += StructureMass_kg(c.crane);
+      last = &c;
+    }
+    const double vessel_kg = model.vessels[k].mass_kg;
+    if (last == nullptr || cranes_kg < vessel_kg) continue;
+    sink_->Add(last->structure_loc.mark, last->structure_loc.key,
+               "the cranes on vessel '" + vessels[k].id + "' weigh " + Tonnes(cranes_kg) +
+                   " t in all (their structure masses), not less than the vessel's own " +
+                   Tonnes(vessel_kg) + " t: the vessel's mass properties include its " +
+                   "cranes; lighten the structure or give the vessel its real mass");
+  }
+  if (sink_->count() != 0) return std::nullopt;
   // Resting payloads (one entry per payload when any rests, else none).
   const bool any_resting = std::any_of(payloads.begin(), payloads.end(),
                                        [](const PayloadEntry& p) { return p.start.has_value(); });

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "liftsim/rt_core/capacity.h"
+#include "liftsim/rt_core/crane_kinematics.h"
 #include "liftsim/rt_core/step.h"
 #include "liftsim/rt_core/vessel_dynamics.h"
 
@@ -1420,6 +1421,7 @@ const char* kControl =
     "      derating: {hs_m: [1, 2, 3], factor: [1, 0.8, 0.5]}\n"
     "      lmi: {thresholds: [0.85, 1.0, 1.05], hysteresis: 0.03, cutout_level: 2}\n"
     "      aops: {set_point_N: 2.0e5, gain_mps_per_N: 1.0e-5, max_render_speed_mps: 0.3}\n"
+    "      mops: {set_point_N: 2.0e4, gain_mps_per_N: 2.0e-5, max_speed_mps: 0.25}\n"
     "      ahc: {max_speed_mps: 0.4, max_accel_mps2: 0.2, stroke_m: 3}\n"
     "      constant_tension: {kp_mps_per_N: 1.0e-5, max_speed_mps: 0.3, max_accel_mps2: 0.2}\n";
 
@@ -1447,6 +1449,10 @@ TEST(LoaderControlTest, AllSystemsAreRead) {
   EXPECT_DOUBLE_EQ(c.aops.set_point_N, 2.0e5);
   EXPECT_DOUBLE_EQ(c.aops.gain_mps_per_N, 1.0e-5);
   EXPECT_DOUBLE_EQ(c.aops.max_render_speed_mps, 0.3);
+  EXPECT_TRUE(c.has_mops);
+  EXPECT_DOUBLE_EQ(c.mops.set_point_N, 2.0e4);
+  EXPECT_DOUBLE_EQ(c.mops.gain_mps_per_N, 2.0e-5);
+  EXPECT_DOUBLE_EQ(c.mops.max_speed_mps, 0.25);
   EXPECT_TRUE(c.has_ahc);
   EXPECT_DOUBLE_EQ(c.ahc.max_speed_mps, 0.4);
   EXPECT_DOUBLE_EQ(c.ahc.max_accel_mps2, 0.2);
@@ -1476,6 +1482,7 @@ TEST(LoaderControlTest, ALoadChartAloneKeepsTheOtherDefaults) {
   EXPECT_EQ(c.lmi.threshold, defaults.lmi.threshold);
   EXPECT_EQ(c.lmi.cutout_level, defaults.lmi.cutout_level);
   EXPECT_FALSE(c.aops.enabled);
+  EXPECT_FALSE(c.has_mops);
   EXPECT_FALSE(c.has_ahc);
   EXPECT_FALSE(c.has_constant_tension);
 }
@@ -1528,6 +1535,8 @@ TEST(LoaderControlTest, ControlErrors) {
        "must be 0 (warning), 1 (limit) or 2 (overload)", "lmi:"},
       {chart + "      aops: {gain_mps_per_N: 1.0e-5, max_render_speed_mps: 0.3}\n",
        "cranes[0].control.aops.set_point_N", "missing required key 'set_point_N'", "aops:"},
+      {chart + "      mops: {set_point_N: 1.0e4, gain_mps_per_N: 0, max_speed_mps: 0.3}\n",
+       "cranes[0].control.mops.gain_mps_per_N", "must be > 0 (got 0)", "mops:"},
       {chart + "      ahc: {max_speed_mps: 0.6, max_accel_mps2: 0.2, stroke_m: 3}\n",
        "cranes[0].control.ahc.max_speed_mps",
        "must be at most the hoist's max_speed_mps (0.5) (got 0.6)", "ahc:"},
@@ -1543,7 +1552,8 @@ TEST(LoaderControlTest, ControlErrors) {
       {chart + "      constant_tension: {max_speed_mps: 0.3, max_accel_mps2: 0.2}\n",
        "cranes[0].control.constant_tension.kp_mps_per_N", "missing required key 'kp_mps_per_N'",
        "constant_tension:"},
-      {chart + "      mops: {}\n", "cranes[0].control.mops", "unknown key 'mops'", "mops:"},
+      {chart + "      mops: {gain_mps_per_N: 1.0e-5, max_speed_mps: 0.3}\n",
+       "cranes[0].control.mops.set_point_N", "missing required key 'set_point_N'", "mops:"},
   };
   for (const Case& c : cases) {
     const std::string text = WithControl("    control:\n" + c.control);
@@ -1680,6 +1690,242 @@ TEST(LoaderLibraryTest, BargeLiftOffIsRiggedToABoxRestingOnTheBarge) {
   for (int i = 0; i < 1000; ++i)
     Step(m, neutral, &s, &out, &ws);
   EXPECT_LT((s.payloads[0].X_WL.p_AB - p0).norm(), 0.5);
+}
+
+// --- crane structure and knuckle jib --------------------------------------------------------
+
+// kValid's crane with `structure` (block lines, indented for it) and, when given, the `jib` line.
+std::string WithStructure(const std::string& structure, const std::string& jib = "") {
+  std::string block = jib;
+  if (!structure.empty()) block += "    structure:\n" + structure;
+  return Replace(kValid, "    hoist: {", block + "    hoist: {");
+}
+
+// 70 t in all on the 8200 t barge; the boom foot (1, 0, 2) on the house's front top.
+const std::string kStructure =
+    "      house: {mass_kg: 30000, size_m: [6, 4, 4], center_m: [-0.5, 0, 2]}\n"
+    "      counterweight: {mass_kg: 20000, size_m: [2, 4, 3], center_m: [-4, 0, 1.5]}\n"
+    "      boom: {mass_kg: 20000, width_m: 1.5, depth_m: 2}\n";
+// An 8 m knuckle jib. Lowest tip: luff 10 deg, jib -45 deg: 2 + 20 sin 10 + 8 sin(-35) = 0.88 m.
+const std::string kJib =
+    "    jib: {length_m: 8, initial_deg: -30, min_deg: -45, max_deg: 10, max_speed_degps: 2, "
+    "max_accel_degps2: 1}\n";
+
+TEST(LoaderCraneStructureTest, WithoutTheKeysTheCraneIsMasslessAndHasNoJib) {
+  const LoadResult r = Load(kValid);
+  ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
+  const Model& m = r.scenario->model;
+  const CraneModel& c = m.cranes[0];
+  EXPECT_FALSE(c.has_jib);
+  EXPECT_DOUBLE_EQ(c.jib_length_m, 0.0);
+  EXPECT_DOUBLE_EQ(c.structure.house.mass_kg, 0.0);
+  EXPECT_DOUBLE_EQ(c.structure.counterweight.mass_kg, 0.0);
+  EXPECT_DOUBLE_EQ(c.structure.boom_mass_kg, 0.0);
+  EXPECT_DOUBLE_EQ(c.structure.jib_mass_kg, 0.0);
+  EXPECT_DOUBLE_EQ(m.initial.cranes[0].jib_rad, 0.0);
+  EXPECT_DOUBLE_EQ(c.reference_inertia.mass, 0.0);
+  // The hull keeps the vessel's whole mass.
+  EXPECT_EQ(m.vessels[0].hull_rigid_body_mass, m.vessels[0].rigid_body_mass);
+}
+
+TEST(LoaderCraneStructureTest, StructureKeysLoadIntoTheModel) {
+  const LoadResult r = Load(WithStructure(kStructure));
+  ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
+  const Model& m = r.scenario->model;
+  const CraneStructure& s = m.cranes[0].structure;
+  EXPECT_DOUBLE_EQ(s.house.mass_kg, 30000.0);
+  EXPECT_EQ(s.house.size_m, Vec3(6.0, 4.0, 4.0));
+  EXPECT_EQ(s.house.p_center_m, Vec3(-0.5, 0.0, 2.0));
+  EXPECT_DOUBLE_EQ(s.counterweight.mass_kg, 20000.0);
+  EXPECT_EQ(s.counterweight.size_m, Vec3(2.0, 4.0, 3.0));
+  EXPECT_EQ(s.counterweight.p_center_m, Vec3(-4.0, 0.0, 1.5));
+  EXPECT_DOUBLE_EQ(s.boom_mass_kg, 20000.0);
+  EXPECT_DOUBLE_EQ(s.boom_width_m, 1.5);
+  EXPECT_DOUBLE_EQ(s.boom_depth_m, 2.0);
+  EXPECT_DOUBLE_EQ(s.jib_mass_kg, 0.0);
+  EXPECT_FALSE(m.cranes[0].has_jib);
+  // FinalizeModel built the tree and took the crane's 70 t out of the hull's mass.
+  EXPECT_EQ(m.cranes[0].tree.num_dofs, 2);
+  EXPECT_NEAR(m.cranes[0].reference_inertia.mass, 70000.0, 1e-6);
+  const VesselModel& v = m.vessels[0];
+  EXPECT_EQ(v.num_cranes, 1);
+  EXPECT_NEAR(v.crane_reference_inertia_V.mass, 70000.0, 1e-6);
+  EXPECT_NEAR(v.hull_rigid_body_mass(0, 0), v.mass_kg - 70000.0, 1e-6);
+}
+
+TEST(LoaderCraneStructureTest, AMasslessPartNeedsNoSize) {
+  const LoadResult r =
+      Load(WithStructure("      house: {mass_kg: 0}\n"
+                         "      boom: {mass_kg: 12000, width_m: 1, depth_m: 1.5}\n"));
+  ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
+  const CraneStructure& s = r.scenario->model.cranes[0].structure;
+  EXPECT_DOUBLE_EQ(s.house.mass_kg, 0.0);
+  EXPECT_DOUBLE_EQ(s.counterweight.mass_kg, 0.0);
+  EXPECT_DOUBLE_EQ(s.boom_mass_kg, 12000.0);
+  EXPECT_NEAR(r.scenario->model.cranes[0].reference_inertia.mass, 12000.0, 1e-6);
+}
+
+TEST(LoaderCraneStructureTest, KnuckleJibCraneLoadsAndFinalizes) {
+  const LoadResult r = Load(
+      WithStructure(kStructure + "      jib: {mass_kg: 6000, width_m: 1.0, depth_m: 1.2}\n", kJib));
+  ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
+  const Model& m = r.scenario->model;
+  const CraneModel& c = m.cranes[0];
+  EXPECT_TRUE(c.has_jib);
+  EXPECT_DOUBLE_EQ(c.jib_length_m, 8.0);
+  EXPECT_TRUE(c.jib.limited);
+  EXPECT_DOUBLE_EQ(c.jib.min, -45 * kDeg);
+  EXPECT_DOUBLE_EQ(c.jib.max, 10 * kDeg);
+  EXPECT_DOUBLE_EQ(c.jib.max_speed, 2 * kDeg);
+  EXPECT_DOUBLE_EQ(c.jib.max_accel, 1 * kDeg);
+  EXPECT_DOUBLE_EQ(m.initial.cranes[0].jib_rad, -30 * kDeg);
+  EXPECT_DOUBLE_EQ(c.structure.jib_mass_kg, 6000.0);
+  EXPECT_DOUBLE_EQ(c.structure.jib_width_m, 1.0);
+  EXPECT_DOUBLE_EQ(c.structure.jib_depth_m, 1.2);
+  // FinalizeModel: three dofs (slew, luff, jib), the hoist at the jib tip, 76 t in all.
+  EXPECT_EQ(c.tree.num_dofs, 3);
+  EXPECT_GE(c.hoist_site, 0);
+  EXPECT_NEAR(c.reference_inertia.mass, 76000.0, 1e-6);
+  EXPECT_NEAR(m.vessels[0].crane_reference_inertia_V.mass, 76000.0, 1e-6);
+  // The payload starts hanging below the jib tip: 1 + 20 cos 45 + 8 cos 15 = 22.87 m out from the
+  // slew axis (to starboard at slew -90 deg), 2 + 20 sin 45 + 8 sin 15 = 18.21 m above the base.
+  const State s = MakeInitialState(m);
+  const TipKinematics tip = HoistTipInBase(c, s.cranes[0]);
+  EXPECT_NEAR(tip.p_CT.x(), 0.0, 1e-9);
+  EXPECT_NEAR(tip.p_CT.y(), -(1 + 20 * std::cos(45 * kDeg) + 8 * std::cos(15 * kDeg)), 1e-9);
+  EXPECT_NEAR(tip.p_CT.z(), 2 + 20 * std::sin(45 * kDeg) + 8 * std::sin(15 * kDeg), 1e-9);
+  const Vec3 p_VT = c.X_VC * tip.p_CT;
+  const Vec3 p_WL = s.payloads[0].X_WL.p_AB;
+  EXPECT_NEAR(p_WL.x(), p_VT.x(), 0.3);
+  EXPECT_NEAR(p_WL.y(), p_VT.y(), 0.3);
+  EXPECT_LT(p_WL.z(), p_VT.z() - 10.0 + 0.5);  // on 10 m of wire
+}
+
+TEST(LoaderCraneStructureTest, TheJibIsCheckedWhereThePayloadHangs) {
+  // Slewed over the deck at luff 45 deg, the jib folded down to -90 deg (45 deg below horizontal)
+  // puts its tip 8 sin 45 = 5.66 m below the boom tip, at z = 3 + 2 + 20 sin 45 - 5.66 = 13.49 m
+  // in V: on 9 m of wire the 4 m box's bottom is at 0.49 m, below the deck (3 m). From the boom
+  // tip (no jib) it would be at 6.14 m, clear of it.
+  std::string jib = Replace(kJib, "initial_deg: -30", "initial_deg: -90");
+  jib = Replace(jib, "min_deg: -45", "min_deg: -90");
+  std::string text = WithStructure("", jib);
+  text =
+      Replace(text, "luff: {initial_deg: 45, min_deg: 10", "luff: {initial_deg: 45, min_deg: 40");
+  text = Replace(text, "slew: {initial_deg: -90,", "slew: {initial_deg: 0,");
+  text = Replace(text, "initial_paid_out_m: 10", "initial_paid_out_m: 9");
+  EXPECT_TRUE(Load(Replace(text, "    jib: {", "    # jib: {")).ok());
+  const LoadResult r = Load(text);
+  const ScenarioError* e = Find(r, "cranes[0].hoist.initial_paid_out_m");
+  ASSERT_NE(e, nullptr);
+  EXPECT_THAT(e->message, HasSubstr("inside the hull of vessel 'barge'"));
+  EXPECT_THAT(e->message, HasSubstr("bottom at z = 0.4853 m"));
+  EXPECT_EQ(r.errors.size(), 1u) << FormatErrors(r.errors);
+}
+
+TEST(LoaderCraneStructureTest, ShippedScenarioHasARealisticCraneStructure) {
+  const LoadResult r = LoadScenarioFile(ScenarioPath("osv_lift_in_air.yaml"));
+  ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
+  const Model& m = r.scenario->model;
+  const CraneModel& c = m.cranes[0];
+  EXPECT_FALSE(c.has_jib);
+  EXPECT_DOUBLE_EQ(c.structure.house.mass_kg, 60000.0);
+  EXPECT_DOUBLE_EQ(c.structure.counterweight.mass_kg, 40000.0);
+  EXPECT_DOUBLE_EQ(c.structure.boom_mass_kg, 45000.0);
+  EXPECT_NEAR(c.reference_inertia.mass, 145000.0, 1e-6);
+  // 1.5 % of the vessel, which includes it.
+  const VesselModel& v = m.vessels[0];
+  EXPECT_LT(v.crane_reference_inertia_V.mass, 0.02 * v.mass_kg);
+  EXPECT_NEAR(v.hull_rigid_body_mass(0, 0), v.mass_kg - 145000.0, 1e-6 * v.mass_kg);
+  // The vessel's mass properties include the crane as it starts: at rest (no command) the ship
+  // stays level and the payload hangs still.
+  State s = MakeInitialState(m);
+  const Vec3 p0 = s.payloads[0].X_WL.p_AB;
+  const Quat q0 = s.vessels[0].X_WV.q_AB;
+  Workspace ws = MakeWorkspace(m);
+  Outputs out;
+  const Inputs neutral;
+  for (int i = 0; i < 2000; ++i)
+    Step(m, neutral, &s, &out, &ws);
+  EXPECT_LT((s.payloads[0].X_WL.p_AB - p0).norm(), 0.05);
+  EXPECT_LT(s.vessels[0].X_WV.q_AB.angularDistance(q0), 0.1 * kDeg);
+}
+
+TEST(LoaderCraneStructureTest, StructureAndJibErrorsNameTheKeyAndLine) {
+  struct Case {
+    std::string structure;  // the structure block (empty: none)
+    std::string jib;        // the jib line (empty: none)
+    const char* key;
+    const char* line_text;  // the error is on the line holding this
+    const char* message;
+  };
+  const std::string boom = "      boom: {mass_kg: 20000, width_m: 1.5, depth_m: 2}\n";
+  const Case cases[] = {
+      {"      house: {mass_kg: -1000, size_m: [6, 4, 4], center_m: [0, 0, 2]}\n", "",
+       "cranes[0].structure.house.mass_kg", "mass_kg: -1000", "must be in [0, "},
+      {"      counterweight: {mass_kg: 6.0e7, size_m: [2, 4, 3], center_m: [-4, 0, 1.5]}\n", "",
+       "cranes[0].structure.counterweight.mass_kg", "mass_kg: 6.0e7", "must be in [0, "},
+      {"      house: {mass_kg: 30000, center_m: [-0.5, 0, 2]}\n", "",
+       "cranes[0].structure.house.size_m", "house: {",
+       "missing required key 'size_m' (house has mass_kg 30000 > 0"},
+      {"      house: {mass_kg: 30000, size_m: [6, 4, 4]}\n", "",
+       "cranes[0].structure.house.center_m", "house: {", "missing required key 'center_m'"},
+      {"      house: {mass_kg: 30000, size_m: [6, 0, 4], center_m: [0, 0, 2]}\n", "",
+       "cranes[0].structure.house.size_m[1]", "size_m: [6, 0, 4]", "must be > 0 (got 0)"},
+      {"      house: {size_m: [6, 4, 4], center_m: [0, 0, 2]}\n", "",
+       "cranes[0].structure.house.mass_kg", "house: {", "missing required key 'mass_kg'"},
+      {"      boom: {mass_kg: 20000, depth_m: 2}\n", "", "cranes[0].structure.boom.width_m",
+       "boom: {", "missing required key 'width_m'"},
+      {"      boom: {mass_kg: 20000, width_m: -1.5, depth_m: 2}\n", "",
+       "cranes[0].structure.boom.width_m", "width_m: -1.5", "must be > 0 (got -1.5)"},
+      {boom + "      jib: {mass_kg: 6000, width_m: 1, depth_m: 1.2}\n", "",
+       "cranes[0].structure.jib", "      jib: {mass_kg", "this crane has no jib"},
+      {"      boom: {mass_kg: 20000, width_m: 1.5, depth_m: 2, length_m: 20}\n", "",
+       "cranes[0].structure.boom.length_m", "boom: {", "unknown key 'length_m'"},
+      {"      house: {mass_kg: 1.0e7, size_m: [6, 4, 4], center_m: [0, 0, 2]}\n", "",
+       "cranes[0].structure", "    structure:",
+       "weigh 10000 t in all (their structure masses), not less than the vessel's own 8200 t"},
+      {"", Replace(kJib, "length_m: 8, ", ""), "cranes[0].jib.length_m", "    jib: {",
+       "missing required key 'length_m'"},
+      {"", Replace(kJib, "length_m: 8", "length_m: 0"), "cranes[0].jib.length_m", "    jib: {",
+       "must be > 0 (got 0)"},
+      {"", Replace(kJib, "min_deg: -45", "min_deg: -60"), "cranes[0].jib.min_deg", "    jib: {",
+       "at luff 10 deg and jib -60 deg the jib tip is 0.6554 m below the crane base"},
+      {"", Replace(kJib, "max_deg: 10", "max_deg: 200"), "cranes[0].jib.max_deg", "    jib: {",
+       "must be in [-180, 180]"},
+      {"", Replace(kJib, "initial_deg: -30", "initial_deg: 20"), "cranes[0].jib.initial_deg",
+       "    jib: {", "must be within [min_deg, max_deg] = [-45, 10]"},
+      {"", Replace(kJib, "max_accel_degps2: 1", "max_accel_degs2: 1"),
+       "cranes[0].jib.max_accel_degs2", "    jib: {", "did you mean 'max_accel_degps2'?"},
+  };
+  for (const Case& c : cases) {
+    const std::string text = WithStructure(c.structure, c.jib);
+    const LoadResult r = Load(text);
+    EXPECT_FALSE(r.ok()) << c.key;
+    const ScenarioError* e = Find(r, c.key);
+    if (e == nullptr) continue;
+    EXPECT_EQ(e->file, "test.yaml");
+    EXPECT_EQ(e->line, LineOf(text, c.line_text)) << c.key;
+    EXPECT_THAT(e->message, HasSubstr(c.message)) << c.key;
+    // One error, except for a misspelt required key (unknown, and missing).
+    const std::size_t n = std::string(c.message).find("did you mean") != std::string::npos ? 2 : 1;
+    EXPECT_EQ(r.errors.size(), n) << c.key << "\n" << FormatErrors(r.errors);
+  }
+}
+
+TEST(LoaderCraneStructureTest, JibTipBelowTheBaseAtTheJibsUpperLimit) {
+  // Folding up past the vertical (luff 80 + jib 150 = 230 deg): the tip swings back down behind
+  // the boom, 2 + 20 sin 80 + 8 sin 230 = 15.6 m above the base; with a 30 m jib it is below it.
+  std::string jib = Replace(kJib, "max_deg: 10", "max_deg: 150");
+  EXPECT_TRUE(Load(WithStructure("", jib)).ok());
+  jib = Replace(jib, "length_m: 8", "length_m: 30");
+  jib = Replace(jib, "min_deg: -45", "min_deg: 0");
+  jib = Replace(jib, "initial_deg: -30", "initial_deg: 0");
+  const LoadResult r = Load(WithStructure("", jib));
+  const ScenarioError* e = Find(r, "cranes[0].jib.max_deg");
+  ASSERT_NE(e, nullptr);
+  EXPECT_THAT(e->message, HasSubstr("the jib tip is"));
+  EXPECT_THAT(e->message, HasSubstr("jib 150 deg"));
+  EXPECT_EQ(r.errors.size(), 1u) << FormatErrors(r.errors);
 }
 
 }  // namespace
