@@ -30,7 +30,8 @@ pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 
 set(LIFTSIM_FUZZ_SANITIZERS address,undefined)
-add_compile_options(-O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,${LIFTSIM_FUZZ_SANITIZERS}
+# Line tables are all the sanitizers' reports need (full -g costs a third more compile time).
+add_compile_options(-O1 -gline-tables-only -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,${LIFTSIM_FUZZ_SANITIZERS}
                     -fno-sanitize-recover=all)
 add_link_options(-fsanitize=${LIFTSIM_FUZZ_SANITIZERS})
 
