@@ -20,6 +20,7 @@
 #include "liftsim/rt_core/crane/dynamics.h"
 #include "liftsim/rt_core/crane_structure.h"
 #include "liftsim/rt_core/step.h"
+#include "step_sim.h"
 #include "validation_cranes.h"
 
 namespace liftsim {
@@ -40,22 +41,7 @@ CraneModel StructuredCrane(int vessel_index, const Vec3& base_p, bool counterwei
   return c;
 }
 
-struct Sim {
-  explicit Sim(Model m) : model(std::move(m)) {
-    EXPECT_EQ(FinalizeModel(&model), "");
-    state = MakeInitialState(model);
-    ws = MakeWorkspace(model);
-  }
-  void Run(int steps) {
-    for (int i = 0; i < steps; ++i)
-      Step(model, inputs, &state, &out, &ws);
-  }
-  Model model;
-  State state;
-  Inputs inputs;
-  Outputs out;
-  Workspace ws{};
-};
+using Sim = validation::StepSim;
 
 // I_zz of a box about the vertical axis through its centre, and the parallel-axis shift.
 double BoxIzz(const crane::BoxPart& b) {

@@ -20,6 +20,7 @@
 #include "liftsim/rt_core/rigging/rigging_builders.h"
 #include "liftsim/rt_core/step.h"
 #include "liftsim/rt_core/vessel/nonlinear_hydrostatics.h"
+#include "step_sim.h"
 #include "validation_cranes.h"
 
 namespace liftsim {
@@ -47,20 +48,7 @@ BoxVesselSpec Osv() {
   return s;
 }
 
-struct Sim {
-  explicit Sim(Model m) : model(std::move(m)) {
-    EXPECT_EQ(FinalizeModel(&model), "");
-    state = MakeInitialState(model);
-    ws = MakeWorkspace(model);
-  }
-  void StepOnce() { Step(model, inputs, &state, &out, &ws); }
-  double time() const { return out.time_s; }
-  Model model;
-  State state;
-  Inputs inputs;
-  Outputs out;
-  Workspace ws;
-};
+using Sim = validation::StepSim;
 
 // The crane on the OSV's deck, boom aft over the deck; the box on the deck below its tip.
 Model BoxOnOsvDeck() {
