@@ -2,7 +2,8 @@
 // records of the identified state-space radiation model agree with the direct convolution of the
 // retardation function within 1 % RMS; the fit is stable, strictly proper, zero at s = 0 and its
 // damping is non-negative. First on an analytic database, then on the ITI barge (WAMIT), whose fit
-// is also compared in frequency response with the database's own barge.ss (OpenFAST HydroDyn).
+// is also compared in frequency response with the database's own barge.ss (OpenFAST HydroDyn),
+// then on the supply vessel (VERES), whose coupled passivity needs the residue correction.
 
 #include <gtest/gtest.h>
 
@@ -261,27 +262,125 @@ TEST_F(Barge, FitChecks) {
 }
 
 // The 82.8 m supply vessel (ShipX/VERES strip theory), fitted as the vessel validation does
-// (1 %, below 2 rad/s). Known gap (docs/radiation.md): its 6x6 damping is indefinite below its
-// data (< 0.105 rad/s, roll-yaw and heave-pitch, from the couplings' extrapolation); the
-// band-pass correction would need more than twice the roll peak damping there, so it is not
-// applied and the fit stays as it was: diagonal pairs passive, the whole matrix not.
-TEST(RadiationSsVsConvolution, SupplyVesselFitChecks) {
-  const std::string stem = std::string(LIFTSIM_SCENARIO_DIR) + "/data/hydro/supply_osv/supply";
-  ASSERT_TRUE(std::filesystem::exists(stem + ".re7")) << "no " << stem;
-  auto load = scenarios::hydro::LoadHydroDatabase(stem);
-  ASSERT_TRUE(load.ok()) << load.error().ToString();
-  RadiationFitOptions o;
-  o.rational.target_error = 0.01;
-  o.omega_max_radps = 2.0;
-  RadiationSystem sys;
-  RadiationFitReport rep;
-  ASSERT_EQ(FitRadiationSystem(load.value().database, o, &sys, &rep), "");
-  std::printf("%s", rep.Summary().c_str());
-  EXPECT_LE(rep.num_states, kMaxRadiationStates);
-  ExpectChecks(sys, false);
-  const RadiationChecks c = CheckRadiationSystem(sys);
-  EXPECT_TRUE(rep.passivity_rejected);
-  EXPECT_LT(c.worst_omega, load.value().database.omega_radps.front()) << "below the data";
+// (1 %, below 2 rad/s). As fitted, its 6x6 damping is indefinite (scaled smallest eigenvalue
+// -3 % near 0.08 rad/s, below its data 0.105..1.8 rad/s, in roll-yaw and heave-pitch, from the
+// fits' extrapolation); the band-pass damping correction would need more than twice the roll
+// peak and is refused, so the fit corrects the residues of the DOFs concerned instead
+// (EnforceCoupledPassivityByResidues, docs/radiation.md): passive at every frequency, the fit to
+// the data essentially as it was.
+class SupplyVessel : public ::testing::Test {
+ protected:
+  static std::string Stem() {
+    return std::string(LIFTSIM_SCENARIO_DIR) + "/data/hydro/supply_osv/supply";
+  }
+  static RadiationFitOptions Options() {
+    RadiationFitOptions o;
+    o.rational.target_error = 0.01;
+    o.omega_max_radps = 2.0;
+    return o;
+  }
+  void SetUp() override {
+    ASSERT_TRUE(std::filesystem::exists(Stem() + ".re7")) << "no " << Stem();
+    auto load = scenarios::hydro::LoadHydroDatabase(Stem());
+    ASSERT_TRUE(load.ok()) << load.error().ToString();
+    db_ = load.value().database;
+    ASSERT_EQ(FitRadiationSystem(db_, Options(), &sys_, &rep_), "");
+    RadiationFitOptions plain = Options();
+    plain.perturb_residues_for_passivity = false;
+    ASSERT_EQ(FitRadiationSystem(db_, plain, &as_fitted_, &rep_as_fitted_), "");
+  }
+  // The normalised error of pair (i, j) of `sys` against the database over the pair's fit window
+  // (symmetrised, as fitted; recomputed here, not taken from the report).
+  double PairError(const RadiationSystem& sys, const RadiationPairReport& p) const {
+    double num = 0.0;
+    double den = 0.0;
+    for (std::size_t k = 0; k < db_.omega_radps.size(); ++k) {
+      const double w = db_.omega_radps[k];
+      if (w < p.omega_fit_min || w > p.omega_fit_max) continue;
+      const double b = 0.5 * (db_.damping[k](p.row, p.col) + db_.damping[k](p.col, p.row));
+      const double a = 0.5 * (db_.added_mass[k](p.row, p.col) + db_.added_mass[k](p.col, p.row));
+      const Cd data(b, w * (a - rep_.a_inf(p.row, p.col)));
+      num += std::norm(sys.FrequencyResponse(w)(p.row, p.col) - data);
+      den += std::norm(data);
+    }
+    return std::sqrt(num / den);
+  }
+  HydroDatabase db_;
+  RadiationSystem sys_;
+  RadiationFitReport rep_;
+  RadiationSystem as_fitted_;
+  RadiationFitReport rep_as_fitted_;
+};
+
+TEST_F(SupplyVessel, FitChecks) {
+  std::printf("%s", rep_.Summary().c_str());
+  EXPECT_LE(rep_.num_states, kMaxRadiationStates);
+  // Test premise: indefinite as fitted, the band-pass correction refused.
+  EXPECT_LT(rep_.min_damping_as_fitted, -0.01);
+  EXPECT_TRUE(rep_.passivity_rejected);
+  EXPECT_FALSE(CheckRadiationSystem(as_fitted_).passive);
+  EXPECT_TRUE(rep_.residues_perturbed) << rep_.residue_message;
+  ExpectChecks(sys_, true);
+  // Coupled passivity on a dense grid five decades beyond the data on both sides.
+  const double w_lo = db_.omega_radps.front();
+  const double w_hi = db_.omega_radps.back();
+  const RadiationChecks wide = CheckRadiationSystem(sys_, w_lo * 1e-5, w_hi * 1e5, 50000);
+  const RadiationChecks wide0 = CheckRadiationSystem(as_fitted_, w_lo * 1e-5, w_hi * 1e5, 50000);
+  std::printf(
+      "coupled passivity %.3g..%.3g rad/s: min scaled eigenvalue %.3g at %.3g rad/s "
+      "(as fitted %.3g at %.3g)\n",
+      w_lo * 1e-5, w_hi * 1e5, wide.min_damping_relative, wide.worst_omega,
+      wide0.min_damping_relative, wide0.worst_omega);
+  EXPECT_TRUE(wide.passive);
+  EXPECT_GE(wide.min_damping_relative, -kPassivityTolerance) << "at " << wide.worst_omega;
+  EXPECT_TRUE(wide.stable);
+  EXPECT_TRUE(wide.zero_at_origin) << wide.max_k0_relative;
+  // The fit to the data inside its range: essentially as it was (every pair within the 1 %
+  // target, none more than 0.25 percentage points worse).
+  for (const RadiationPairReport& p : rep_.pairs) {
+    if (!p.fitted) continue;
+    const double before = PairError(as_fitted_, p);
+    const double after = PairError(sys_, p);
+    std::printf("K%d%d error against the data: %.4f as fitted, %.4f passive\n", p.row + 1,
+                p.col + 1, before, after);
+    EXPECT_NEAR(after, p.error_final, 1e-9) << "K" << p.row + 1 << p.col + 1;
+    EXPECT_LT(after, 0.01) << "K" << p.row + 1 << p.col + 1;
+    EXPECT_LT(after - before, 0.0025) << "K" << p.row + 1 << p.col + 1;
+  }
+  EXPECT_LT(rep_.residue_max_error_increase, 0.0025);
+  EXPECT_LE(rep_.extra_pole_pairs, 2 * rep_.perturbed_pairs);
+}
+
+// Free decay (the supply vessel's mass and hydrostatics from its .re7): against the convolution
+// of the database's retardation functions, the corrected fit is no worse than the fit as it was
+// (half a percentage point of RMS difference allowed). Neither is within the barge's 1 % in heave
+// and pitch: the convolution also sees the data above 2 rad/s, where strip theory's A and B are
+// not those of one causal K, and the fit does not (docs/radiation.md). The corrected heave and
+// pitch fits are closer to their data (errors 0.49 and 0.48 % against 0.83 and 0.95 %), and
+// their free decays closer to the convolution; the difference to the fit as it was is printed.
+TEST_F(SupplyVessel, FreeDecayHeaveRollPitch) {
+  ASSERT_TRUE(db_.has_mass && db_.has_restoring);
+  const double dt = 0.05;
+  Formulations f = Build(db_, sys_, dt, 60.0, {});
+  Formulations g = Build(db_, as_fitted_, dt, 60.0, {});
+  const Mat6 m = db_.mass + rep_.a_inf;
+  const int steps = static_cast<int>(100.0 / dt);
+  const std::vector<std::pair<int, double>> cases = {{2, 1.0}, {3, 0.1}, {4, 0.05}};
+  for (const auto& [dof, x0] : cases) {
+    Vec6 eta0 = Vec6::Zero();
+    eta0(dof) = x0;
+    const Record ss = Simulate(m, db_.restoring, eta0, dt, steps, f.SsMemory());
+    const Record fitted = Simulate(m, db_.restoring, eta0, dt, steps, g.SsMemory());
+    const Record cv = Simulate(m, db_.restoring, eta0, dt, steps, f.ConvMemory());
+    const double e = RmsDiff(ss.eta, fitted.eta, dof);
+    const double e_cv = RmsDiff(ss.eta, cv.eta, dof);
+    const double e_cv0 = RmsDiff(fitted.eta, cv.eta, dof);
+    std::printf(
+        "supply free decay DOF %d: RMS difference to the fit as it was %.4f %%; to the "
+        "convolution %.4f %% (as fitted %.4f %%)\n",
+        dof + 1, 100 * e, 100 * e_cv, 100 * e_cv0);
+    EXPECT_LT(e_cv, e_cv0 + 0.005) << "DOF " << dof + 1;
+  }
 }
 
 TEST_F(Barge, FreeDecayHeaveRollPitch) {

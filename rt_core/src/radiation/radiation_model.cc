@@ -134,7 +134,7 @@ std::string RadiationSystemFromStateSpace(const Eigen::MatrixXd& a, const Eigen:
 
 std::string RadiationFitReport::Summary() const {
   std::string s;
-  char line[256];
+  char line[512];
   for (const RadiationPairReport& p : pairs) {
     if (!p.fitted) {
       std::snprintf(line, sizeof line, "K%d%d: skipped (max |B| %.4g)\n", p.row + 1, p.col + 1,
@@ -142,11 +142,19 @@ std::string RadiationFitReport::Summary() const {
     } else {
       std::snprintf(line, sizeof line,
                     "K%d%d: order %d, error %.4f, %d points %.3g..%.3g rad/s (A to %.3g), "
-                    "irregular %.3g, passive %s%s\n",
+                    "irregular %.3g, passive %s%s",
                     p.row + 1, p.col + 1, p.order, p.error, p.points, p.omega_fit_min,
                     p.omega_fit_max, p.omega_fit_max_im, p.omega_irregular,
                     p.passive ? "yes" : "no",
                     p.passivity_rounds > 0 ? " (residues perturbed)" : "");
+      s += line;
+      line[0] = '\0';
+      if (p.extra_pole_pairs > 0 || p.error_final != p.error) {
+        std::snprintf(line, sizeof line, "; coupled passivity: +%d pole pairs, error -> %.4f",
+                      p.extra_pole_pairs, p.error_final);
+        s += line;
+      }
+      std::snprintf(line, sizeof line, "\n");
     }
     s += line;
   }
@@ -157,9 +165,31 @@ std::string RadiationFitReport::Summary() const {
     std::snprintf(line, sizeof line,
                   "coupled passivity: worst damping eigenvalue %.3g as fitted; %s %d band-pass "
                   "damping terms (at most %.3g of the DOF's peak damping)%s\n",
-                  min_damping_as_fitted, passivity_rejected ? "NOT corrected: would need" : "with",
+                  min_damping_as_fitted,
+                  !passivity_rejected  ? "with"
+                  : residues_perturbed ? "band-pass correction refused: would need"
+                                       : "NOT corrected: would need",
                   passivity_terms_needed, passivity_max_added,
-                  passivity_rejected ? ", NOT PASSIVE" : "");
+                  passivity_rejected && !residues_perturbed ? ", NOT PASSIVE" : "");
+    s += line;
+  }
+  if (residues_perturbed || residue_perturbation_rejected) {
+    if (residues_perturbed) {
+      std::snprintf(line, sizeof line,
+                    "coupled passivity by residue perturbation: %d pairs, +%d pole pairs, %d "
+                    "iterations, %d cuts; worst damping eigenvalue over %.3g..%.3g rad/s %.3g "
+                    "-> %.3g; fit errors +%.4f at most; damping changed by at most %.3g at "
+                    "the data's frequencies, %.3g between them, %.3g outside their range (of "
+                    "sqrt(peak_i peak_j))\n",
+                    perturbed_pairs, extra_pole_pairs, residue_iterations, residue_cuts,
+                    residue_check_lo, residue_check_hi, residue_min_damping_as_fitted,
+                    min_damping_final, residue_max_error_increase, residue_max_change_at_data,
+                    residue_max_change_in_data, residue_max_change_outside);
+    } else {
+      std::snprintf(line, sizeof line,
+                    "coupled passivity by residue perturbation NOT applied: %s, NOT PASSIVE\n",
+                    residue_message.c_str());
+    }
     s += line;
   }
   return s;
@@ -202,11 +232,32 @@ std::vector<double> SystemCheckGrid(const RadiationSystem& sys, double lo, doubl
   return grid;
 }
 
-// Smallest eigenvalue of S Re K(iw) S.
+// Smallest eigenvalue of a Hermitian h over the DOFs with s_i > 0 (a DOF without damping has a
+// zero row in S Re K S: an exact zero eigenvalue that says nothing). All six: the 6x6 solver.
+double MinEigenvalueDamped(const CMat6& h, const Vec6& s) {
+  int idx[6];
+  int m = 0;
+  for (int i = 0; i < 6; ++i) {
+    if (s(i) > 0.0) idx[m++] = i;
+  }
+  if (m == 6) {
+    return Eigen::SelfAdjointEigenSolver<CMat6>(h, Eigen::EigenvaluesOnly).eigenvalues()(0);
+  }
+  if (m == 0) return 0.0;
+  Eigen::MatrixXcd sub(m, m);
+  for (int a = 0; a < m; ++a) {
+    for (int b = 0; b < m; ++b)
+      sub(a, b) = h(idx[a], idx[b]);
+  }
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(sub, Eigen::EigenvaluesOnly)
+      .eigenvalues()(0);
+}
+
+// Smallest eigenvalue of S Re K(iw) S (over the damped DOFs).
 double ScaledMinDamping(const RadiationSystem& sys, const Vec6& s, double omega) {
   const CMat6 k = sys.FrequencyResponse(omega);
   const CMat6 h = s.asDiagonal() * (0.5 * (k + k.adjoint())) * s.asDiagonal();
-  return Eigen::SelfAdjointEigenSolver<CMat6>(h, Eigen::EigenvaluesOnly).eigenvalues()(0);
+  return MinEigenvalueDamped(h, s);
 }
 
 // See RadiationFitOptions::enforce_coupled_passivity. In each round, at the worst frequency w_w of
@@ -335,6 +386,518 @@ void EnforceCoupledPassivity(int max_rounds, double max_added, RadiationSystem* 
   }
 }
 
+namespace {
+
+// Lawson-Hanson non-negative least squares: min ||e u - f|| subject to u >= 0. An index whose
+// least-squares value comes out non-positive right after it entered the passive set (rounding;
+// impossible in exact arithmetic) is blocked until the solution next changes, so the method cannot
+// cycle; the iteration count is capped as well.
+bool Nnls(const Eigen::MatrixXd& e, const Eigen::VectorXd& f, Eigen::VectorXd* u_out) {
+  const Eigen::Index n = e.cols();
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(n);
+  std::vector<char> passive(static_cast<std::size_t>(n), 0);
+  std::vector<char> blocked(static_cast<std::size_t>(n), 0);
+  const double tol = 1e-13 * e.norm() * f.norm();
+  const int cap = 3 * static_cast<int>(n) + 50;
+  for (int outer = 0; outer < cap; ++outer) {
+    const Eigen::VectorXd w = e.transpose() * (f - e * u);
+    Eigen::Index t = -1;
+    double best = tol;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      if (!passive[j] && !blocked[j] && w(j) > best) {
+        best = w(j);
+        t = j;
+      }
+    }
+    if (t < 0) {
+      *u_out = u;
+      return true;
+    }
+    passive[t] = 1;
+    for (int inner = 0; inner < cap; ++inner) {
+      std::vector<Eigen::Index> p;
+      for (Eigen::Index j = 0; j < n; ++j) {
+        if (passive[j]) p.push_back(j);
+      }
+      Eigen::MatrixXd ep(e.rows(), static_cast<Eigen::Index>(p.size()));
+      for (std::size_t q = 0; q < p.size(); ++q)
+        ep.col(static_cast<Eigen::Index>(q)) = e.col(p[q]);
+      const Eigen::VectorXd zp = ep.colPivHouseholderQr().solve(f);
+      bool positive = true;
+      for (Eigen::Index q = 0; q < zp.size(); ++q)
+        positive = positive && zp(q) > 0.0;
+      if (positive) {
+        for (std::size_t q = 0; q < p.size(); ++q)
+          u(p[q]) = zp(static_cast<Eigen::Index>(q));
+        std::fill(blocked.begin(), blocked.end(), 0);
+        break;
+      }
+      if (inner == 0) {
+        const auto at = std::find(p.begin(), p.end(), t) - p.begin();
+        if (!(zp(at) > 0.0)) {  // the entering index itself: rounding, not a constraint
+          passive[t] = 0;
+          blocked[t] = 1;
+          break;
+        }
+      }
+      // Step from u towards z until the first passive value reaches zero; it leaves the set.
+      double alpha = 1.0;
+      Eigen::Index leaving = -1;
+      for (std::size_t q = 0; q < p.size(); ++q) {
+        const double z = zp(static_cast<Eigen::Index>(q));
+        if (z <= 0.0) {
+          const double a = u(p[q]) / (u(p[q]) - z);
+          if (leaving < 0 || a < alpha) {
+            alpha = a;
+            leaving = p[q];
+          }
+        }
+      }
+      for (std::size_t q = 0; q < p.size(); ++q)
+        u(p[q]) += alpha * (zp(static_cast<Eigen::Index>(q)) - u(p[q]));
+      if (leaving >= 0) u(leaving) = 0.0;
+      for (Eigen::Index j : p) {
+        if (u(j) <= 0.0) {
+          u(j) = 0.0;
+          passive[j] = 0;
+        }
+      }
+      std::fill(blocked.begin(), blocked.end(), 0);
+    }
+  }
+  return false;
+}
+
+// Least-distance programming (Lawson-Hanson): min ||z|| subject to g z >= h, through the NNLS
+// problem min ||[g^T; h^T] u - e_{n+1}||, u >= 0, whose residual r gives z = -r_{1..n} / r_{n+1}
+// (r = 0: infeasible).
+bool Ldp(const Eigen::MatrixXd& g, const Eigen::VectorXd& h, Eigen::VectorXd* z) {
+  const Eigen::Index n = g.cols();
+  Eigen::MatrixXd e(n + 1, g.rows());
+  e.topRows(n) = g.transpose();
+  e.row(n) = h.transpose();
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(n + 1);
+  f(n) = 1.0;
+  Eigen::VectorXd u;
+  if (!Nnls(e, f, &u)) return false;
+  const Eigen::VectorXd r = e * u - f;
+  if (!(std::abs(r(n)) > 1e-12)) return false;
+  *z = -r.head(n) / r(n);
+  return z->allFinite();
+}
+
+// sqrt(sum |K(iw_k) - K_k|_W^2 / sum |K_k|_W^2), as the fit's own error.
+double PairDataError(const RationalModel& m, const RadiationPairData& d) {
+  double num = 0.0;
+  double den = 0.0;
+  for (std::size_t r = 0; r < d.omega.size(); ++r) {
+    const double wr = r < d.weights.re.size() ? d.weights.re[r] : 1.0;
+    const double wi = r < d.weights.im.size() ? d.weights.im[r] : 1.0;
+    const Cd e = m.Evaluate(Cd(0.0, d.omega[r])) - d.k[r];
+    num += wr * wr * e.real() * e.real() + wi * wi * e.imag() * e.imag();
+    den += wr * wr * d.k[r].real() * d.k[r].real() + wi * wi * d.k[r].imag() * d.k[r].imag();
+  }
+  return den > 0.0 ? std::sqrt(num / den) : std::sqrt(num);
+}
+
+// One pair whose residues are perturbed. Its residues x (n of them, for `poles`) are
+// x = map (t + c), t its part of the least-distance variable: the fit error squared is
+// |t|^2 + (the least-squares residual, a constant), K(0) = 0 holds for every t.
+struct PerturbedPair {
+  const RadiationPairData* data = nullptr;
+  RationalModel model;  // the fitted poles, then the extra pairs; residues: the current ones
+  int fitted_terms = 0;
+  Eigen::MatrixXd map;  // n x (n - 1)
+  Eigen::VectorXd c;    // n - 1
+  Eigen::Index offset = 0;
+  double error_before = 0.0;
+};
+
+// Sets up the least-squares structure of one pair: null space of the K(0) = 0 row, the weighted
+// data rows normalised by the data's norm, columns scaled to unit norm, a 1e-6 ridge (extra poles
+// can be nearly collinear with the fitted ones over the data), QR.
+bool SetUpPerturbedPair(PerturbedPair* p) {
+  const RadiationPairData& d = *p->data;
+  int n = 0;
+  for (const ModalTerm& t : p->model.terms)
+    n += t.states();
+  if (n < 2 || d.omega.empty()) return false;
+  std::vector<Cd> phi(static_cast<std::size_t>(n));
+  ModalBasis(p->model.terms, Cd(0.0, 0.0), phi.data());
+  Eigen::VectorXd g0(n);
+  for (int j = 0; j < n; ++j)
+    g0(j) = phi[static_cast<std::size_t>(j)].real();
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr0(g0);
+  const Eigen::MatrixXd q0 = qr0.householderQ();
+  const Eigen::MatrixXd null = q0.rightCols(n - 1);
+  const Eigen::Index rows = 2 * static_cast<Eigen::Index>(d.omega.size());
+  Eigen::MatrixXd a(rows, n);
+  Eigen::VectorXd b(rows);
+  double den = 0.0;
+  for (std::size_t r = 0; r < d.omega.size(); ++r) {
+    const double wr = r < d.weights.re.size() ? d.weights.re[r] : 1.0;
+    const double wi = r < d.weights.im.size() ? d.weights.im[r] : 1.0;
+    ModalBasis(p->model.terms, Cd(0.0, d.omega[r]), phi.data());
+    const Eigen::Index row = 2 * static_cast<Eigen::Index>(r);
+    for (int j = 0; j < n; ++j) {
+      a(row, j) = wr * phi[static_cast<std::size_t>(j)].real();
+      a(row + 1, j) = wi * phi[static_cast<std::size_t>(j)].imag();
+    }
+    b(row) = wr * d.k[r].real();
+    b(row + 1) = wi * d.k[r].imag();
+    den += b(row) * b(row) + b(row + 1) * b(row + 1);
+  }
+  if (!(den > 0.0)) return false;
+  Eigen::MatrixXd an = a * null / std::sqrt(den);
+  const Eigen::VectorXd bn = b / std::sqrt(den);
+  Eigen::VectorXd col_scale(n - 1);
+  for (Eigen::Index j = 0; j < n - 1; ++j) {
+    const double norm = an.col(j).norm();
+    col_scale(j) = norm > 0.0 ? 1.0 / norm : 1.0;
+    an.col(j) *= col_scale(j);
+  }
+  Eigen::MatrixXd stacked(rows + n - 1, n - 1);
+  stacked.topRows(rows) = an;
+  stacked.bottomRows(n - 1) = 1e-6 * Eigen::MatrixXd::Identity(n - 1, n - 1);
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(rows + n - 1);
+  rhs.head(rows) = bn;
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(stacked);
+  const Eigen::MatrixXd r = qr.matrixQR().topRows(n - 1).triangularView<Eigen::Upper>();
+  p->c = (qr.householderQ().transpose() * rhs).head(n - 1);
+  const Eigen::MatrixXd r_inv =
+      r.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(n - 1, n - 1));
+  p->map = null * col_scale.asDiagonal() * r_inv;
+  return p->map.allFinite() && p->c.allFinite();
+}
+
+void SetResidues(const Eigen::VectorXd& x, std::vector<ModalTerm>* poles) {
+  Eigen::Index col = 0;
+  for (ModalTerm& t : *poles) {
+    t.c1 = x(col++);
+    t.c2 = t.is_pair() ? x(col++) : 0.0;
+  }
+}
+
+}  // namespace
+
+// Coupled passivity by residue perturbation (docs/radiation.md). Over the residues x_p of the pairs
+// p = (a, b) among the DOFs concerned (poles: the fitted ones plus the extra pairs),
+//
+//   min  sum_p e_p(x_p)^2,  e_p^2 = sum_k |K_p(iw_k; x_p) - K_pk|_W^2 / sum_k |K_pk|_W^2,
+//   s.t. K_p(0; x_p) = 0,  lambda_min(D(w)^-1/2 Re K(iw; x) D(w)^-1/2) >= margin for all w,
+//
+// D(w) = diag(Re K_aa(iw)) as fitted. K_p(s; x) = sum_n x_n phi_n(s) (ModalBasis), so with the
+// null space of the K(0) row and a QR of the weighted data rows x_p = map_p (t_p + c_p) and
+// sum_p e_p^2 = |t|^2 + const. The constraint at a frequency w, for the eigenvector v of the
+// smallest eigenvalue there (a cut, necessary since lambda_min <= v^T M v),
+//
+//   sum_p f_p v_a v_b Re phi_p(iw)^T map_p (t_p + c_p) / sqrt(D_a D_b) >= margin,
+//
+// f_p = 1 for a diagonal pair, 2 for a coupling, is linear in t: a least-distance problem
+// min |t| s.t. G t >= h, solved exactly (Ldp). Cuts are added where lambda_min < 0 on the grid,
+// then where the dense check (refined minima) still finds the system indefinite.
+void EnforceCoupledPassivityByResidues(const std::vector<RadiationPairData>& data,
+                                       const ResiduePassivityOptions& opt, RadiationSystem* sys,
+                                       RadiationFitReport* rep) {
+  constexpr int kCheckPoints = 20000;
+  auto reject = [&](const std::string& why) {
+    rep->residue_perturbation_rejected = true;
+    rep->residue_message = why;
+  };
+  double w_lo = std::numeric_limits<double>::infinity();
+  double w_hi = 0.0;
+  for (const RadiationPairData& d : data) {
+    if (d.omega.empty()) continue;
+    w_lo = std::min(w_lo, d.omega.front());
+    w_hi = std::max(w_hi, d.omega.back());
+  }
+  if (!(w_lo < w_hi)) return reject("no pair data");
+  const double lo = w_lo / opt.span;
+  const double hi = w_hi * opt.span;
+  rep->residue_check_lo = lo;
+  rep->residue_check_hi = hi;
+  const RadiationChecks c0 = CheckRadiationSystem(*sys, lo, hi, kCheckPoints);
+  rep->residue_min_damping_as_fitted = c0.min_damping_relative;
+  if (c0.passive) {
+    rep->min_damping_final = c0.min_damping_relative;
+    return;
+  }
+  const RadiationSystem as_fitted = *sys;
+  const std::vector<double> grid = SystemCheckGrid(as_fitted, lo, hi, opt.points);
+  // Scale (as fitted) and the fitted diagonals, which normalise the constraints.
+  RationalModel diag_fitted[6];
+  bool has_diag[6] = {};
+  for (const RadiationPair& p : as_fitted.pairs) {
+    if (p.row == p.col) {
+      diag_fitted[p.row] = p.k;
+      has_diag[p.row] = true;
+    }
+  }
+  Vec6 peak = Vec6::Zero();
+  for (double w : grid) {
+    for (int i = 0; i < 6; ++i) {
+      if (has_diag[i]) peak(i) = std::max(peak(i), diag_fitted[i].Evaluate(Cd(0.0, w)).real());
+    }
+  }
+  Vec6 scale = Vec6::Zero();
+  for (int i = 0; i < 6; ++i)
+    scale(i) = peak(i) > 0.0 ? 1.0 / std::sqrt(peak(i)) : 0.0;
+  // The DOFs concerned: those carrying the eigenvectors of the negative eigenvalues at the local
+  // minima of the smallest one, closed over the fitted couplings.
+  bool in_set[6] = {};
+  {
+    std::vector<double> lambda(grid.size());
+    std::vector<CMat6> h(grid.size());
+    for (std::size_t g = 0; g < grid.size(); ++g) {
+      const CMat6 k = as_fitted.FrequencyResponse(grid[g]);
+      h[g] = scale.asDiagonal() * (0.5 * (k + k.adjoint())) * scale.asDiagonal();
+      lambda[g] = MinEigenvalueDamped(h[g], scale);
+    }
+    for (std::size_t g = 0; g < grid.size(); ++g) {
+      if (!(lambda[g] < -kPassivityTolerance)) continue;
+      if ((g > 0 && lambda[g - 1] < lambda[g]) ||
+          (g + 1 < grid.size() && lambda[g + 1] < lambda[g]))
+        continue;
+      const Eigen::SelfAdjointEigenSolver<CMat6> es(h[g]);
+      for (int e = 0; e < 6; ++e) {
+        if (!(es.eigenvalues()(e) < -kPassivityTolerance)) continue;
+        for (int i = 0; i < 6; ++i) {
+          if (scale(i) > 0.0 && std::abs(es.eigenvectors()(i, e)) >= 0.05) in_set[i] = true;
+        }
+      }
+    }
+    for (bool grew = true; grew;) {
+      grew = false;
+      for (const RadiationPairData& d : data) {
+        if (d.row != d.col && in_set[d.row] != in_set[d.col]) {
+          in_set[d.row] = in_set[d.col] = true;
+          grew = true;
+        }
+      }
+    }
+  }
+  std::vector<int> dofs;
+  for (int i = 0; i < 6; ++i) {
+    if (!in_set[i]) continue;
+    if (!has_diag[i] || !(peak(i) > 0.0)) {
+      return reject("DOF " + std::to_string(i + 1) + " has couplings but no damping fit");
+    }
+    dofs.push_back(i);
+  }
+  if (dofs.empty()) return reject("the deficit is in no fitted pair");
+  int dof_index[6] = {-1, -1, -1, -1, -1, -1};
+  for (std::size_t a = 0; a < dofs.size(); ++a)
+    dof_index[dofs[a]] = static_cast<int>(a);
+  // The pairs, their fitted poles plus the extra ones.
+  std::vector<PerturbedPair> pp;
+  Eigen::Index nt = 0;
+  for (const RadiationPairData& d : data) {
+    if (!in_set[d.row] || !in_set[d.col]) continue;
+    const RadiationPair* fitted = nullptr;
+    for (const RadiationPair& p : as_fitted.pairs) {
+      if (p.row == d.row && p.col == d.col) fitted = &p;
+    }
+    if (fitted == nullptr || d.omega.empty()) {
+      return reject("no fitted model for K" + std::to_string(d.row + 1) +
+                    std::to_string(d.col + 1));
+    }
+    PerturbedPair p;
+    p.data = &d;
+    p.model.terms = fitted->k.terms;
+    p.fitted_terms = static_cast<int>(p.model.terms.size());
+    for (double f : opt.extra_poles) {
+      const double w0 = f * d.omega.front();
+      p.model.terms.push_back(
+          {-opt.extra_zeta * w0, w0 * std::sqrt(1.0 - opt.extra_zeta * opt.extra_zeta), 0.0, 0.0});
+    }
+    p.error_before = PairDataError(fitted->k, d);
+    if (!SetUpPerturbedPair(&p)) {
+      return reject("least-squares set-up of K" + std::to_string(d.row + 1) +
+                    std::to_string(d.col + 1) + " failed");
+    }
+    p.offset = nt;
+    nt += p.c.size();
+    pp.push_back(std::move(p));
+  }
+  const int m = static_cast<int>(dofs.size());
+  auto set_models = [&](const Eigen::VectorXd& t) {
+    for (PerturbedPair& p : pp) {
+      SetResidues(p.map * (t.segment(p.offset, p.c.size()) + p.c), &p.model.terms);
+    }
+  };
+  // D(w): the fitted diagonal (floored at 1e-9 of its peak, where a fit touches zero).
+  auto diag_at = [&](double w, Eigen::VectorXd* dg) {
+    dg->resize(m);
+    for (int a = 0; a < m; ++a) {
+      const int i = dofs[static_cast<std::size_t>(a)];
+      (*dg)(a) = std::max(diag_fitted[i].Evaluate(Cd(0.0, w)).real(), 1e-9 * peak(i));
+    }
+  };
+  // D^-1/2 Re K(iw) D^-1/2 over the DOFs, with the current residues.
+  auto normalised = [&](double w, const Eigen::VectorXd& dg) {
+    Eigen::MatrixXd hn = Eigen::MatrixXd::Zero(m, m);
+    for (const PerturbedPair& p : pp) {
+      const int a = dof_index[p.data->row];
+      const int b = dof_index[p.data->col];
+      const double v = p.model.Evaluate(Cd(0.0, w)).real() / std::sqrt(dg(a) * dg(b));
+      hn(a, b) = hn(b, a) = v;
+    }
+    return hn;
+  };
+  std::vector<Eigen::VectorXd> cut_rows;
+  std::vector<double> cut_rhs;
+  auto add_cut = [&](double w) {
+    Eigen::VectorXd dg;
+    diag_at(w, &dg);
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(normalised(w, dg));
+    if (!(es.eigenvalues()(0) < 0.0)) return false;  // the deficit there is not among these DOFs
+    const Eigen::VectorXd v = es.eigenvectors().col(0);
+    Eigen::VectorXd row = Eigen::VectorXd::Zero(nt);
+    double rhs = opt.margin;
+    for (const PerturbedPair& p : pp) {
+      const int a = dof_index[p.data->row];
+      const int b = dof_index[p.data->col];
+      const double f = (a == b ? 1.0 : 2.0) * v(a) * v(b) / std::sqrt(dg(a) * dg(b));
+      std::vector<Cd> phi(static_cast<std::size_t>(p.map.rows()));
+      ModalBasis(p.model.terms, Cd(0.0, w), phi.data());
+      Eigen::VectorXd gx(p.map.rows());
+      for (Eigen::Index j = 0; j < gx.size(); ++j)
+        gx(j) = f * phi[static_cast<std::size_t>(j)].real();
+      const Eigen::VectorXd gt = p.map.transpose() * gx;
+      row.segment(p.offset, gt.size()) = gt;
+      rhs -= gt.dot(p.c);
+    }
+    const double norm = row.norm();
+    if (!(norm > 0.0)) return false;
+    cut_rows.push_back(row / norm);
+    cut_rhs.push_back(rhs / norm);
+    return true;
+  };
+  auto assemble = [&]() {
+    RadiationSystem out = as_fitted;
+    for (RadiationPair& q : out.pairs) {
+      for (const PerturbedPair& p : pp) {
+        if (std::min(q.row, q.col) == p.data->row && std::max(q.row, q.col) == p.data->col) {
+          q.k.terms = p.model.terms;
+        }
+      }
+    }
+    return out;
+  };
+  // The fitted diagonal on the grid, once.
+  std::vector<Eigen::VectorXd> grid_diag(grid.size());
+  for (std::size_t g = 0; g < grid.size(); ++g)
+    diag_at(grid[g], &grid_diag[g]);
+  Eigen::VectorXd t = Eigen::VectorXd::Zero(nt);
+  set_models(t);
+  int iterations = 0;
+  for (; iterations < opt.max_iterations; ++iterations) {
+    std::vector<double> lambda(grid.size());
+    for (std::size_t g = 0; g < grid.size(); ++g) {
+      lambda[g] = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(normalised(grid[g], grid_diag[g]),
+                                                                 Eigen::EigenvaluesOnly)
+                      .eigenvalues()(0);
+    }
+    // Cuts in every run of negative lambda: at its minimum and at up to 8 points spread over it.
+    int added = 0;
+    for (std::size_t g = 0; g < grid.size();) {
+      if (!(lambda[g] < 0.0)) {
+        ++g;
+        continue;
+      }
+      std::size_t end = g;
+      std::size_t best = g;
+      while (end < grid.size() && lambda[end] < 0.0) {
+        if (lambda[end] < lambda[best]) best = end;
+        ++end;
+      }
+      added += add_cut(grid[best]) ? 1 : 0;
+      const std::size_t stride = std::max<std::size_t>(1, (end - g) / 8);
+      for (std::size_t q = g; q < end; q += stride) {
+        if (q != best) added += add_cut(grid[q]) ? 1 : 0;
+      }
+      g = end;
+    }
+    if (added == 0) {
+      // Clean on the grid: the dense check (refined minima) decides, or gives the next cut.
+      const RadiationChecks c = CheckRadiationSystem(assemble(), lo, hi, kCheckPoints);
+      if (c.min_damping_relative >= -0.1 * kPassivityTolerance || !add_cut(c.worst_omega)) break;
+    }
+    Eigen::MatrixXd g(static_cast<Eigen::Index>(cut_rows.size()), nt);
+    Eigen::VectorXd h(static_cast<Eigen::Index>(cut_rows.size()));
+    for (std::size_t r = 0; r < cut_rows.size(); ++r) {
+      g.row(static_cast<Eigen::Index>(r)) = cut_rows[r].transpose();
+      h(static_cast<Eigen::Index>(r)) = cut_rhs[r];
+    }
+    if (!Ldp(g, h, &t)) return reject("the least-distance problem is infeasible");
+    set_models(t);
+  }
+  rep->residue_iterations = iterations;
+  rep->residue_cuts = static_cast<int>(cut_rows.size());
+  const RadiationSystem result = assemble();
+  const RadiationChecks c1 = CheckRadiationSystem(result, lo, hi, kCheckPoints);
+  // Report: errors, and the damping change inside and outside the data.
+  double max_increase = 0.0;
+  double change_at = 0.0;
+  double change_in = 0.0;
+  double change_out = 0.0;
+  int extra = 0;
+  for (const PerturbedPair& p : pp) {
+    RationalModel before;
+    for (const RadiationPair& q : as_fitted.pairs) {
+      if (q.row == p.data->row && q.col == p.data->col) before = q.k;
+    }
+    const RationalModel& after = p.model;
+    const double e = PairDataError(after, *p.data);
+    max_increase = std::max(max_increase, e - p.error_before);
+    const double s_ij = scale(p.data->row) * scale(p.data->col);
+    auto change = [&](double w) {
+      return std::abs((after.Evaluate(Cd(0.0, w)) - before.Evaluate(Cd(0.0, w))).real()) * s_ij;
+    };
+    for (double w : p.data->omega)
+      change_at = std::max(change_at, change(w));
+    for (double w : grid) {
+      if (w >= p.data->omega.front() && w <= p.data->omega.back()) {
+        change_in = std::max(change_in, change(w));
+      } else {
+        change_out = std::max(change_out, change(w));
+      }
+    }
+    const int added_pairs = static_cast<int>(p.model.terms.size()) - p.fitted_terms;
+    extra += added_pairs;
+    for (RadiationPairReport& r : rep->pairs) {
+      if (r.row == p.data->row && r.col == p.data->col) {
+        r.error_final = e;
+        r.extra_pole_pairs = added_pairs;
+      }
+    }
+  }
+  rep->residue_max_error_increase = max_increase;
+  rep->residue_max_change_at_data = change_at;
+  rep->residue_max_change_in_data = change_in;
+  rep->residue_max_change_outside = change_out;
+  rep->perturbed_pairs = static_cast<int>(pp.size());
+  rep->extra_pole_pairs = extra;
+  char why[160];
+  if (!c1.passive) {
+    std::snprintf(why, sizeof why, "still not passive after %d iterations (%.3g at %.3g rad/s)",
+                  iterations, c1.min_damping_relative, c1.worst_omega);
+  } else if (max_increase > opt.max_error_increase) {
+    std::snprintf(why, sizeof why, "a fit error would grow by %.4f (limit %.4f)", max_increase,
+                  opt.max_error_increase);
+  } else {
+    *sys = result;
+    rep->residues_perturbed = true;
+    rep->min_damping_final = c1.min_damping_relative;
+    return;
+  }
+  for (RadiationPairReport& r : rep->pairs) {  // not applied: the fit stays as it was
+    r.error_final = r.error;
+    r.extra_pole_pairs = 0;
+  }
+  reject(why);
+}
+
 std::string FitRadiationSystem(const HydroDatabase& db, const RadiationFitOptions& options,
                                RadiationSystem* out, RadiationFitReport* report) {
   RadiationFitReport rep;
@@ -367,6 +930,7 @@ std::string FitRadiationSystem(const HydroDatabase& db, const RadiationFitOption
   }
   rep.a_inf_estimated = !db.has_added_mass_infinite;
   RadiationSystem sys;
+  std::vector<RadiationPairData> fit_data;  // for the residue perturbation
   for (int i = 0; i < 6; ++i) {
     for (int j = options.symmetrise ? i : 0; j < 6; ++j) {
       PairSeries s = series(i, j);
@@ -435,7 +999,7 @@ std::string FitRadiationSystem(const HydroDatabase& db, const RadiationFitOption
       const RationalFit fit = FitRational(omega, kdata, ro, &weights);
       pr.fitted = true;
       pr.order = fit.order;
-      pr.error = fit.error;
+      pr.error = pr.error_final = fit.error;
       pr.passive = fit.passive || i != j;
       pr.passivity_rounds = fit.passivity_rounds;
       pr.omega_fit_min = omega.front();
@@ -449,10 +1013,16 @@ std::string FitRadiationSystem(const HydroDatabase& db, const RadiationFitOption
       }
       sys.pairs.push_back({i, j, fit.model});
       if (options.symmetrise && i != j) sys.pairs.push_back({j, i, fit.model});
+      fit_data.push_back({i, j, std::move(omega), std::move(kdata), std::move(weights)});
     }
   }
   if (options.enforce_coupled_passivity) {
+    // Missing damping first (the small band-pass terms); if that is refused, the fits'
+    // extrapolation is at fault: their residues are corrected (docs/radiation.md).
     EnforceCoupledPassivity(options.max_passivity_rounds, options.max_passivity_added, &sys, &rep);
+    if (rep.passivity_rejected && options.perturb_residues_for_passivity && options.symmetrise) {
+      EnforceCoupledPassivityByResidues(fit_data, options.residue_passivity, &sys, &rep);
+    }
   }
   rep.num_states = sys.num_states();
   if (report != nullptr) *report = rep;
@@ -498,13 +1068,15 @@ RadiationChecks CheckRadiationSystem(const RadiationSystem& system, double omega
   out.min_damping_eigenvalue = std::numeric_limits<double>::infinity();
   out.min_damping_relative = std::numeric_limits<double>::infinity();
   std::vector<double> lambda(grid.size());
+  Vec6 damped = Vec6::Zero();  // 1 for the DOFs with damping (unscaled eigenproblem)
+  for (int i = 0; i < 6; ++i)
+    damped(i) = s(i) > 0.0 ? 1.0 : 0.0;
   for (std::size_t g = 0; g < grid.size(); ++g) {
     const CMat6 h = 0.5 * (k[g] + k[g].adjoint());
-    const Eigen::SelfAdjointEigenSolver<CMat6> es_raw(h, Eigen::EigenvaluesOnly);
-    out.min_damping_eigenvalue = std::min(out.min_damping_eigenvalue, es_raw.eigenvalues()(0));
+    out.min_damping_eigenvalue =
+        std::min(out.min_damping_eigenvalue, MinEigenvalueDamped(h, damped));
     const CMat6 hs = s.asDiagonal() * h * s.asDiagonal();
-    const Eigen::SelfAdjointEigenSolver<CMat6> es(hs, Eigen::EigenvaluesOnly);
-    lambda[g] = es.eigenvalues()(0);
+    lambda[g] = MinEigenvalueDamped(hs, s);
     if (lambda[g] < out.min_damping_relative) {
       out.min_damping_relative = lambda[g];
       out.worst_omega = grid[g];

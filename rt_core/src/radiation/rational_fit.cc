@@ -25,18 +25,7 @@ std::vector<ModalTerm> StartingPoles(double w_lo, double w_hi, int order) {
 
 // Basis functions of the real modal form at s: one per real pole, two per pair.
 void Basis(const std::vector<ModalTerm>& poles, Cd s, Cd* out) {
-  int col = 0;
-  for (const ModalTerm& p : poles) {
-    if (p.is_pair()) {
-      const Cd a(p.re, p.im);
-      const Cd u = 1.0 / (s - a);
-      const Cd v = 1.0 / (s - std::conj(a));
-      out[col++] = u + v;
-      out[col++] = Cd(0.0, 1.0) * (u - v);
-    } else {
-      out[col++] = 1.0 / (s - p.re);
-    }
-  }
+  ModalBasis(poles, s, out);
 }
 
 int Columns(const std::vector<ModalTerm>& poles) {
@@ -288,6 +277,22 @@ std::vector<double> Violations(const RationalModel& model, const std::vector<dou
 }
 
 }  // namespace
+
+void ModalBasis(const std::vector<ModalTerm>& poles, std::complex<double> s,
+                std::complex<double>* out) {
+  int col = 0;
+  for (const ModalTerm& p : poles) {
+    if (p.is_pair()) {
+      const Cd a(p.re, p.im);
+      const Cd u = 1.0 / (s - a);
+      const Cd v = 1.0 / (s - std::conj(a));
+      out[col++] = u + v;
+      out[col++] = Cd(0.0, 1.0) * (u - v);
+    } else {
+      out[col++] = 1.0 / (s - p.re);
+    }
+  }
+}
 
 int RationalModel::order() const {
   int n = 0;

@@ -287,6 +287,114 @@ TEST(RadiationModel, CoupledPassivityEnforcementOnAnIndefiniteSystem) {
   EXPECT_EQ(capped.num_states(), before.num_states());
 }
 
+// Sway and roll with their damping peaking at 1 rad/s, and a sway-roll coupling whose own
+// resonance lies below the data (w_c, known from 1 rad/s up: as a fit's extrapolation there):
+// below the data the coupling exceeds sqrt(B22 B44); heave on its own.
+RadiationSystem CouplingBelowTheData(double w_c, double zeta_c, double c_rel) {
+  RadiationSystem sys;
+  const double c = -c_rel * std::sqrt(1.0e6 * 4.0e8);
+  sys.pairs.push_back({1, 1, {{SecondOrder(1.0e6, 1.0, 0.4)}}});
+  sys.pairs.push_back({3, 3, {{SecondOrder(4.0e8, 1.0, 0.4)}}});
+  sys.pairs.push_back({1, 3, {{SecondOrder(c, w_c, zeta_c)}}});
+  sys.pairs.push_back({3, 1, {{SecondOrder(c, w_c, zeta_c)}}});
+  sys.pairs.push_back({2, 2, {{SecondOrder(3.0e6, 0.8, 0.35)}}});
+  return sys;
+}
+
+// What the pairs (i <= j) were "fitted" to: their exact response from w_lo to 3 rad/s.
+std::vector<RadiationPairData> DataOf(const RadiationSystem& sys, double w_lo,
+                                      RadiationFitReport* rep) {
+  std::vector<RadiationPairData> data;
+  for (const RadiationPair& p : sys.pairs) {
+    if (p.row > p.col) continue;
+    RadiationPairData d;
+    d.row = p.row;
+    d.col = p.col;
+    for (int k = 0; w_lo + 0.05 * k <= 3.0 + 1e-9; ++k) {
+      d.omega.push_back(w_lo + 0.05 * k);
+      d.k.push_back(p.k.Evaluate({0.0, d.omega.back()}));
+    }
+    data.push_back(d);
+    RadiationPairReport r;
+    r.row = p.row;
+    r.col = p.col;
+    r.fitted = true;
+    rep->pairs.push_back(r);
+  }
+  return data;
+}
+
+TEST(RadiationModel, CoupledPassivityByResiduesBelowTheData) {
+  const RadiationSystem before = CouplingBelowTheData(0.4, 0.3, 0.05);
+  const RadiationChecks c0 = CheckRadiationSystem(before, 1e-5, 1e5, 20000);
+  ASSERT_FALSE(c0.passive) << "test premise";
+  EXPECT_NEAR(c0.min_damping_relative, -0.05, 0.01);
+  EXPECT_LT(c0.worst_omega, 1.0) << "below the data";
+  {
+    RadiationSystem bp = before;
+    RadiationFitReport r;
+    EnforceCoupledPassivity(12, 0.02, &bp, &r);
+    EXPECT_TRUE(r.passivity_rejected)
+        << "test premise: band-pass damping would need " << r.passivity_max_added << " of the peak";
+  }
+  RadiationSystem after = before;
+  RadiationFitReport rep;
+  const std::vector<RadiationPairData> data = DataOf(before, 1.0, &rep);
+  EnforceCoupledPassivityByResidues(data, {}, &after, &rep);
+  std::printf("%s", rep.Summary().c_str());
+  ASSERT_TRUE(rep.residues_perturbed) << rep.residue_message;
+  const RadiationChecks c1 = CheckRadiationSystem(after, 1e-5, 1e5, 20000);
+  EXPECT_TRUE(c1.passive) << c1.min_damping_relative << " at " << c1.worst_omega;
+  EXPECT_GE(rep.min_damping_final, -kPassivityTolerance);
+  EXPECT_NEAR(rep.residue_min_damping_as_fitted, c0.min_damping_relative, 1e-6);  // its own grid
+  EXPECT_TRUE(c1.stable);
+  EXPECT_TRUE(c1.zero_at_origin) << c1.max_k0_relative;
+  // Sway, roll and their coupling, each with two extra pole pairs; heave (no deficit, no
+  // coupling) untouched; the coupling still the same for (2, 4) and (4, 2).
+  EXPECT_EQ(rep.perturbed_pairs, 3);
+  EXPECT_EQ(rep.extra_pole_pairs, 6);
+  EXPECT_EQ(after.num_states(), before.num_states() + 2 * (6 + 2));  // the coupling's twice
+  for (int g = 0; g < 200; ++g) {
+    const double w = 1e-3 * std::pow(1e6, g / 199.0);
+    const CMat6 k0 = before.FrequencyResponse(w);
+    const CMat6 k1 = after.FrequencyResponse(w);
+    EXPECT_EQ(k1(2, 2), k0(2, 2));
+    EXPECT_EQ(k1(1, 3), k1(3, 1));
+  }
+  // The fit to the data: essentially unchanged (the limit is 0.005).
+  EXPECT_LT(rep.residue_max_error_increase, 0.005);
+  EXPECT_LT(rep.residue_max_change_at_data, 0.005);
+  for (const RadiationPairReport& p : rep.pairs) {
+    if (p.row == 2) {
+      EXPECT_EQ(p.extra_pole_pairs, 0);
+      continue;
+    }
+    EXPECT_EQ(p.extra_pole_pairs, 2);
+    EXPECT_LT(p.error_final, 0.005) << "K" << p.row + 1 << p.col + 1;
+  }
+}
+
+TEST(RadiationModel, CoupledPassivityByResiduesRefusesALargeChange) {
+  // The coupling's resonance close to the data and far too strong: a passive fit would have to
+  // move the fit to the data by 8 %; refused, the system stays as it was.
+  const RadiationSystem before = CouplingBelowTheData(0.6, 0.3, 0.3);
+  ASSERT_FALSE(CheckRadiationSystem(before).passive) << "test premise";
+  RadiationSystem after = before;
+  RadiationFitReport rep;
+  const std::vector<RadiationPairData> data = DataOf(before, 0.8, &rep);
+  EnforceCoupledPassivityByResidues(data, {}, &after, &rep);
+  EXPECT_FALSE(rep.residues_perturbed);
+  EXPECT_TRUE(rep.residue_perturbation_rejected);
+  EXPECT_NE(rep.residue_message, "");
+  EXPECT_GT(rep.residue_max_error_increase, 0.005);
+  EXPECT_EQ(after.num_states(), before.num_states());
+  EXPECT_EQ(after.FrequencyResponse(0.5), before.FrequencyResponse(0.5));
+  for (const RadiationPairReport& p : rep.pairs) {
+    EXPECT_EQ(p.error_final, p.error);
+    EXPECT_EQ(p.extra_pole_pairs, 0);
+  }
+}
+
 TEST(RadiationModel, CoupledPassivityEnforcementLeavesAPassiveSystemAlone) {
   RadiationFitReport fit;
   RadiationSystem sys = FitAnalytic(&fit);
@@ -297,6 +405,16 @@ TEST(RadiationModel, CoupledPassivityEnforcementLeavesAPassiveSystemAlone) {
   EXPECT_EQ(rep.passivity_terms, 0);
   EXPECT_EQ(sys.num_states(), states);
   EXPECT_EQ(rep.passivity_max_added, 0.0);
+  // Nor does the residue perturbation touch it.
+  RadiationFitReport rep2;
+  std::vector<RadiationPairData> data;
+  for (const RadiationPair& p : sys.pairs) {
+    if (p.row <= p.col) data.push_back({p.row, p.col, {0.5, 1.0, 2.0}, {0.0, 0.0, 0.0}, {}});
+  }
+  EnforceCoupledPassivityByResidues(data, {}, &sys, &rep2);
+  EXPECT_FALSE(rep2.residues_perturbed);
+  EXPECT_FALSE(rep2.residue_perturbation_rejected);
+  EXPECT_EQ(sys.num_states(), states);
 }
 
 }  // namespace

@@ -28,7 +28,9 @@ namespace liftsim {
 
 // Radiation states per vessel. The ITI barge fit uses 48 (3 % target) or 81 (1 %) as fitted, the
 // 1 % fit 97 with its coupled-passivity terms (see docs/radiation.md); a ship with all six
-// diagonal terms and the four couplings of port-starboard symmetry at order 10 needs 100.
+// diagonal terms and the four couplings of port-starboard symmetry at order 10 needs 100; the
+// supply vessel (1 %) 107 as fitted, 159 with the extra poles of its coupled-passivity
+// correction.
 inline constexpr int kMaxRadiationStates = 192;
 
 using CMat6 = Eigen::Matrix<std::complex<double>, 6, 6>;
@@ -62,6 +64,28 @@ std::string RadiationSystemFromStateSpace(const Eigen::MatrixXd& a, const Eigen:
 
 // ---------------------------------------------------------------------------------------------
 // Identification from a database.
+
+// Coupled passivity by residue perturbation (EnforceCoupledPassivityByResidues), the fallback of
+// FitRadiationSystem when the band-pass damping correction is refused.
+struct ResiduePassivityOptions {
+  // Extra pole pairs given to each perturbed pair, at these multiples of the pair's lowest fitted
+  // frequency w_lo, damping ratio `extra_zeta`: freedom where the data say nothing (below the
+  // data and at its low edge), so that the residues can be corrected there without moving the
+  // fit inside the data. Each costs 2 states per block (a coupling has two blocks).
+  std::vector<double> extra_poles = {1.0, 1.0 / 3.0};
+  double extra_zeta = 0.5;
+  // Required smallest eigenvalue of the damping matrix normalised by its fitted diagonal,
+  // D^-1/2 Re K(iw) D^-1/2, at the cut frequencies (1 - margin: how close to the Cauchy-Schwarz
+  // bound |Re K_ij| <= sqrt(Re K_ii Re K_jj) a coupling may come).
+  double margin = 0.02;
+  int max_iterations = 100;
+  // Refused (system left as it was) when a perturbed pair's normalised error against its data
+  // grows by more than this (absolute, e.g. 0.005: from 0.4 % to 0.9 %).
+  double max_error_increase = 0.005;
+  // The check band is [w_lo / span, w_hi * span] of the data, with `points` log-spaced points.
+  double span = 1e4;
+  int points = 6000;
+};
 
 struct RadiationFitOptions {
   RationalFitOptions rational;
@@ -98,10 +122,20 @@ struct RadiationFitOptions {
   // max_passivity_rounds rounds, 2 states per DOF and round; reported). The fit's own poles and
   // residues are not changed. Still not passive after the rounds, or a correction above
   // max_passivity_added of a DOF's peak damping: the system is left as fitted and the report
-  // says so (the fit does not fail; CheckRadiationSystem gives the verdict).
+  // says so (the fit does not fail; CheckRadiationSystem gives the verdict), and the residue
+  // perturbation below is tried.
   bool enforce_coupled_passivity = true;
   int max_passivity_rounds = 12;
   double max_passivity_added = 0.02;
+  // When that correction is refused (the deficit is not missing damping but a fit's
+  // extrapolation where the data say nothing: the supply vessel's couplings below its data), the
+  // fits of the DOFs concerned are corrected instead by residue perturbation
+  // (EnforceCoupledPassivityByResidues): least change of their fit to the data, poles kept plus
+  // a few extra poles below the data, subject to Re K(iw) positive semi-definite at every
+  // frequency. Refused in turn (reported) if a pair's fit error grows by more than
+  // residue_passivity.max_error_increase.
+  bool perturb_residues_for_passivity = true;
+  ResiduePassivityOptions residue_passivity;
   // When the database lacks A_inf, it is estimated with Ogilvie's relation.
   OgilvieOptions ogilvie;
   int max_states = kMaxRadiationStates;
@@ -113,8 +147,11 @@ struct RadiationPairReport {
   double max_damping = 0.0;  // max_w |B_ij(w)| (symmetrised)
   bool fitted = false;       // false: skipped as negligible
   int order = 0;
-  double error = 0.0;   // normalised frequency-response error of the fit
-  bool passive = true;  // (diagonal pairs) Re K_ii(iw) >= 0 everywhere
+  double error = 0.0;  // normalised frequency-response error of the fit
+  // ... of the final model (after a residue perturbation for coupled passivity; else = error)
+  double error_final = 0.0;
+  int extra_pole_pairs = 0;  // poles added by that perturbation
+  bool passive = true;       // (diagonal pairs) Re K_ii(iw) >= 0 everywhere
   int passivity_rounds = 0;
   double omega_fit_min = 0.0;
   double omega_fit_max = 0.0;
@@ -136,7 +173,25 @@ struct RadiationFitReport {
   double passivity_max_added = 0.0;
   double min_damping_as_fitted = 0.0;  // CheckRadiationSystem's min_damping_relative before
   double min_damping_final = 0.0;      // ... after the enforcement
-  std::string Summary() const;         // one line per pair, for logs and docs
+  // Coupled passivity by residue perturbation (when the band-pass correction was refused).
+  bool residues_perturbed = false;             // applied
+  bool residue_perturbation_rejected = false;  // tried, not applied (see residue_message)
+  std::string residue_message;                 // why not, when rejected
+  int perturbed_pairs = 0;                     // fitted pairs (i <= j) whose residues changed
+  int extra_pole_pairs = 0;                    // poles added over those pairs (2 states each block)
+  int residue_iterations = 0;                  // cutting-plane iterations
+  int residue_cuts = 0;                        // constraints (frequency, eigenvector) used
+  double residue_min_damping_as_fitted = 0.0;  // scaled min eigenvalue, on its wider check band
+  double residue_check_lo = 0.0;               // that band [rad/s]
+  double residue_check_hi = 0.0;
+  // Over the perturbed pairs: the largest increase of the normalised fit error, and the largest
+  // change of the damping |Re dK_ij(iw)| / sqrt(peak_i peak_j) (peak: max_w Re K_ii as fitted)
+  // at the data's frequencies, anywhere within their range (between them), and outside it.
+  double residue_max_error_increase = 0.0;
+  double residue_max_change_at_data = 0.0;
+  double residue_max_change_in_data = 0.0;
+  double residue_max_change_outside = 0.0;
+  std::string Summary() const;  // one line per pair, for logs and docs
 };
 
 // Identifies the pairs of `db` (needs omega, A(w), B(w); A_inf from the database or estimated).
@@ -152,6 +207,39 @@ std::string FitRadiationSystem(const HydroDatabase& db, const RadiationFitOption
 // correction above max_added (relative) is not applied (passivity_rejected).
 void EnforceCoupledPassivity(int max_rounds, double max_added, RadiationSystem* system,
                              RadiationFitReport* report);
+
+// What one fitted pair was fitted to (i <= j; the model of a coupling serves (i, j) and (j, i)).
+struct RadiationPairData {
+  int row = 0;
+  int col = 0;
+  std::vector<double> omega;            // ascending
+  std::vector<std::complex<double>> k;  // K(iw) = B + i w (A - A_inf)
+  FitWeights weights;                   // as the fit used them (empty: 1)
+};
+
+// Coupled passivity by residue perturbation of the fits of the DOFs concerned (Gustavsen and
+// Semlyen's passivity enforcement of a rational admittance matrix, in least-distance form):
+//
+//   min  sum_p e_p(x_p)^2,   e_p^2 = sum_k |K_p(iw_k; x_p) - K_pk|^2_W / sum_k |K_pk|^2_W,
+//   s.t. K_p(0; x_p) = 0 and  lambda_min( D(w)^-1/2 Re K(iw; x) D(w)^-1/2 ) >= margin  for all w,
+//
+// over the residues x_p (K is linear in them) of each pair p among those DOFs, their fitted poles
+// kept plus ResiduePassivityOptions::extra_poles; D(w) = diag(Re K_ii(iw)) as fitted. The
+// semi-infinite constraint is imposed by cutting planes: at a frequency w where the current
+// lambda_min < 0, with v its eigenvector, v^T D^-1/2 Re K(iw; x) D^-1/2 v >= margin is linear in
+// x and necessary (lambda_min <= any Rayleigh quotient); the least-distance problem with all cuts
+// so far is solved exactly (Lawson-Hanson LDP/NNLS), new cuts are added where it is still
+// indefinite, until CheckRadiationSystem finds the whole system passive over
+// [w_lo / span, w_hi * span]. Poles stay stable, K(0) = 0 and no feed-through hold by
+// construction. The DOFs are those of the eigenvectors of the negative eigenvalues, closed over
+// the fitted couplings; `data` must hold every fitted pair among them. Not applied
+// (report->residue_message) if it fails or a pair's error grows by more than
+// options.max_error_increase. Sets the residue_* fields, perturbed_pairs, extra_pole_pairs,
+// min_damping_final and each perturbed pair's error_final and extra_pole_pairs in report->pairs
+// (not num_states).
+void EnforceCoupledPassivityByResidues(const std::vector<RadiationPairData>& data,
+                                       const ResiduePassivityOptions& options,
+                                       RadiationSystem* system, RadiationFitReport* report);
 
 // ---------------------------------------------------------------------------------------------
 // Checks.
@@ -182,7 +270,9 @@ struct RadiationChecks {
 // Passivity on a log grid of `points` frequencies from omega_lo to omega_hi (plus the poles'
 // frequencies, and each local minimum near zero refined between its neighbours): the damping
 // matrix Re K(iw) = (K + K^H)/2 of a symmetric K must be positive semi-definite (for one pair:
-// Re K_ii(iw) >= 0). Also checks every diagonal pair on its own.
+// Re K_ii(iw) >= 0). Also checks every diagonal pair on its own. DOFs without any damping
+// (max_w Re K_ii = 0, e.g. surge in strip theory) are left out of the eigenproblem: their zero
+// row only adds an exact zero eigenvalue (the fit gives them no couplings).
 RadiationChecks CheckRadiationSystem(const RadiationSystem& system, double omega_lo = 1e-3,
                                      double omega_hi = 1e3, int points = 4000);
 

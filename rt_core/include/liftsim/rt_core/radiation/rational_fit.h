@@ -46,6 +46,13 @@ struct RationalModel {
   double MaxPoleReal() const;  // the largest real part over the poles (< 0: stable)
 };
 
+// The real basis of the modal form at s, in the order of `poles` (their residues unused): one
+// function per real pole p, 1 / (s - p); two per pair a, conj(a): 1/(s - a) + 1/(s - conj(a)) and
+// i (1/(s - a) - 1/(s - conj(a))). Then K(s) = sum_n x_n phi_n(s) with x = (c1) for a real pole
+// and (c1, c2) for a pair, i.e. K is linear in the residues. `out` holds order() values.
+void ModalBasis(const std::vector<ModalTerm>& poles, std::complex<double> s,
+                std::complex<double>* out);
+
 struct RationalFitOptions {
   int min_order = 2;
   int max_order = 10;
