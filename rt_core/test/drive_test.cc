@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace liftsim {
 namespace {
 
@@ -38,6 +41,34 @@ TEST(Drive, StopsAtPositionLimits) {
   EXPECT_EQ(d.speed, 0.0);
   UpdateDriveSpeed(lim, -1.0, false, kDt, &d);  // moving back in is allowed
   EXPECT_LT(d.speed, 0.0);
+}
+
+// Full speed towards the end limit: the drive ramps down at its acceleration limit and stops
+// exactly at the limit; no step changes the speed by much more than max_accel dt (the last ones
+// of the discrete sqrt(2 a d) profile by about 2 max_accel dt).
+TEST(Drive, RampsDownIntoItsEndLimit) {
+  const DriveLimits lim{0.1, 0.05, 0.0, 1.5, true};
+  DriveState d{0.0, 0.0};
+  double worst_change = 0.0;
+  int steps_at_full_speed = 0;
+  for (int i = 0; i < 40000; ++i) {
+    const double before = d.speed;
+    UpdateDriveSpeed(lim, 1.0, false, kDt, &d);
+    IntegrateDrive(lim, kDt, &d);
+    worst_change = std::max(worst_change, std::abs(d.speed - before));
+    if (d.speed == lim.max_speed) ++steps_at_full_speed;
+  }
+  EXPECT_EQ(d.position, 1.5);
+  EXPECT_EQ(d.speed, 0.0);
+  EXPECT_GT(steps_at_full_speed, 5000);  // it did cruise before ramping down
+  EXPECT_LE(worst_change, 2.5 * lim.max_accel * kDt);
+  // The ramp-down starts where v^2 / (2 a) = 0.1 m remain: stopping from full speed at max_accel.
+  DriveState e{1.5 - 0.2, lim.max_speed};
+  UpdateDriveSpeed(lim, 1.0, false, kDt, &e);
+  EXPECT_DOUBLE_EQ(e.speed, lim.max_speed);  // 0.2 m ahead: still at full speed
+  DriveState f{1.5 - 0.05, lim.max_speed};
+  UpdateDriveSpeed(lim, 1.0, false, kDt, &f);
+  EXPECT_NEAR(f.speed, std::sqrt(2.0 * lim.max_accel * 0.05), 1e-12);
 }
 
 TEST(Drive, UnlimitedDriveIgnoresMinMax) {
