@@ -67,17 +67,14 @@ void ApplyInputs(const Model& model, const Inputs& inputs, State* state, Workspa
     // joint acceleration the crane's dynamics (stage 5) take as prescribed.
     crane::JointVector& qdd = ws->qdd[i];
     qdd.resize(crane.tree.num_dofs);
-    qdd[kSlewDof] = -cs.slew.speed;
-    qdd[kLuffDof] = -cs.luff.speed;
-    UpdateDriveSpeed(crane.slew, cmd.slew, cmd.emergency_stop, model.dt_s, &cs.slew);
-    UpdateDriveSpeed(crane.luff, cmd.luff, cmd.emergency_stop, model.dt_s, &cs.luff);
-    qdd[kSlewDof] = (qdd[kSlewDof] + cs.slew.speed) / model.dt_s;
-    qdd[kLuffDof] = (qdd[kLuffDof] + cs.luff.speed) / model.dt_s;
-    if (crane.has_jib) {
-      const double before = cs.jib.speed;
-      UpdateDriveSpeed(crane.jib, cmd.jib, cmd.emergency_stop, model.dt_s, &cs.jib);
-      qdd[kJibDof] = (cs.jib.speed - before) / model.dt_s;
-    }
+    const auto drive = [&](const DriveLimits& limits, double command, DriveState* d, int dof) {
+      const double before = d->speed;
+      UpdateDriveSpeed(limits, command, cmd.emergency_stop, model.dt_s, d);
+      qdd[dof] = (d->speed - before) / model.dt_s;
+    };
+    drive(crane.slew, cmd.slew, &cs.slew, kSlewDof);
+    drive(crane.luff, cmd.luff, &cs.luff, kLuffDof);
+    if (crane.has_jib) drive(crane.jib, cmd.jib, &cs.jib, kJibDof);
     crane_control::HoistMeasurement m;
     m.tip = TipVertical(crane, *state, cs);
     m.paid_out_m = cs.rigging.winch.paid_out_m;
@@ -212,15 +209,6 @@ void Loads(const Model& model, const State& state, Workspace* ws) noexcept {
       ws->force_L_W[crane.payload_index] += r.f_payload_W;
       ws->torque_L_L[crane.payload_index] += r.tau_payload_L;
     }
-    // The rigging pulls the hoist tip: a force on the crane's outermost body, which its
-    // dynamics (stage 5) carry to the drives and the base.
-    const Quat q_BW = crane.vessel_index >= 0
-                          ? state.vessels[crane.vessel_index].X_WV.q_AB.conjugate()
-                          : Quat::Identity();
-    crane::BodyForces& f = ws->crane_forces[i];
-    f.fill(crane::Force::Zero());
-    crane::ForwardKinematics(crane.tree, ws->q[i], &ws->crane_data[i]);
-    crane::AddSiteForce(crane.tree, ws->crane_data[i], crane.hoist_site, q_BW * r.f_tip_W, &f);
   }
 }
 
@@ -238,6 +226,16 @@ void CraneContributions(const Model& model, const State& state, Workspace* ws) n
   const int nc = Count(model.cranes.size(), kMaxCranes);
   for (int i = 0; i < nc; ++i) {
     const CraneModel& crane = model.cranes[i];
+    // The rigging pulls the hoist tip: a force on the crane's outermost body, which the
+    // dynamics carry to the drives and the base.
+    const Quat q_BW = crane.vessel_index >= 0
+                          ? state.vessels[crane.vessel_index].X_WV.q_AB.conjugate()
+                          : Quat::Identity();
+    crane::BodyForces& f = ws->crane_forces[i];
+    f.fill(crane::Force::Zero());
+    crane::ForwardKinematics(crane.tree, ws->q[i], &ws->crane_data[i]);
+    crane::AddSiteForce(crane.tree, ws->crane_data[i], crane.hoist_site,
+                        q_BW * ws->rigging[i].f_tip_W, &f);
     const Vec3 g_B = GravityInBase(model, state, crane);
     if (crane.vessel_index < 0) {
       const crane::BaseMotion fixed{crane::Motion::Zero(), crane::Motion::Zero(), g_B};
