@@ -1,6 +1,7 @@
 // Cost of one simulation step: the shipped default scenario (a box OSV with linear hydrostatics,
 // one crane, one payload on an elastic wire), a vessel from a hydrodynamic database in a
-// 200-component sea (issue 3's linear vessel-step benchmark), and the two-body scenario.
+// 200-component sea (issue 3's linear vessel-step benchmark), the nonlinear box hull in the same
+// sea, the full OSV lift and the two-body scenario.
 
 #include <benchmark/benchmark.h>
 
@@ -14,6 +15,7 @@
 #include "liftsim/rt_core/rigging/rigging_builders.h"
 #include "liftsim/rt_core/step.h"
 #include "liftsim/rt_core/vessel/database_vessel.h"
+#include "liftsim/rt_core/vessel/nonlinear_hydrostatics.h"
 #include "liftsim/scenarios/hydro/database_loader.h"
 #include "liftsim/scenarios/loader.h"
 
@@ -103,6 +105,47 @@ void BM_StepDatabaseVessel200Components(benchmark::State& bench) {
   bench.counters["radiation_states"] = model.vessels[0].radiation.num_states;
 }
 BENCHMARK(BM_StepDatabaseVessel200Components)->Arg(0)->Arg(1)->Arg(2);
+
+// Issue 3's nonlinear vessel step: the 82.8 m box OSV without a database, its hydrostatics and
+// Froude-Krylov from the pressure over the wetted hull mesh (the recommended 530-vertex box, 4 m
+// pressure grid) under the 200-component short-crested JONSWAP sea of the database vessel's
+// benchmark (Hs 2.5 m, Tp 7 s, 25 frequencies x 8 kept directions), 5 % roll damping, soft
+// mooring, at 1 ms: the whole Step, waves and integration included.
+void BM_StepNonlinearBoxVessel200Components(benchmark::State& bench) {
+  liftsim::Model model;
+  model.dt_s = 1e-3;
+  model.sea = liftsim::MakeCalmSea({});
+  liftsim::IrregularSea sea;
+  sea.spectrum = liftsim::JonswapSpectrum(2.5, 7.0);
+  sea.spreading = liftsim::Cos2sSpreading(3.1416, 10.0, 10);
+  sea.num_frequencies = 25;
+  sea.seed = 1;
+  if (!liftsim::AddIrregularSea(sea, &model.sea).empty()) std::abort();
+  liftsim::BoxVesselSpec s;
+  s.id = "box";
+  s.hull = {82.8, 19.2, 6.0, 8.0};
+  s.p_VG = liftsim::Vec3(0.0, 0.0, 1.3);
+  s.radii_of_gyration_m = liftsim::Vec3(6.72, 20.7, 20.7);
+  s.damping_ratio[3] = 0.05;
+  s.mooring_stiffness = liftsim::Vec3(5e4, 5e4, 5e8);
+  liftsim::VesselModel vessel = liftsim::MakeBoxVessel(s, 1025.0, 9.80665);
+  vessel.nonlinear_hydrostatics = liftsim::MakeBoxNonlinearHydrostatics(s.hull);
+  model.vessels.push_back(vessel);
+  if (const std::string e = liftsim::FinalizeModel(&model); !e.empty()) {
+    std::fprintf(stderr, "%s\n", e.c_str());
+    std::abort();
+  }
+  liftsim::State state = liftsim::MakeInitialState(model);
+  liftsim::Workspace ws = liftsim::MakeWorkspace(model);
+  liftsim::Inputs inputs;
+  liftsim::Outputs outputs;
+  for (auto _ : bench) {
+    liftsim::Step(model, inputs, &state, &outputs, &ws);
+    benchmark::DoNotOptimize(outputs);
+  }
+  bench.counters["components"] = static_cast<double>(model.sea.components.size());
+}
+BENCHMARK(BM_StepNonlinearBoxVessel200Components);
 
 // Issue 4's full OSV lift: the supply vessel from its VERES database (radiation memory, force
 // RAOs), about 100 wave components (13 frequencies x 8 directions of a JONSWAP Hs 2.5 m, Tp 7 s

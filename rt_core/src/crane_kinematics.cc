@@ -5,6 +5,13 @@
 namespace liftsim {
 
 TipKinematics HoistTipInBase(const CraneModel& crane, const CraneState& state) noexcept {
+  if (crane.kind == CraneKind::kGantry) {
+    const GantryGeometry& g = crane.gantry;
+    TipKinematics k;
+    k.p_CT = Vec3(state.travel.position, state.trolley.position, g.height_m) + g.p_hoist_m;
+    k.v_CT_C = Vec3(state.travel.speed, state.trolley.speed, 0.0);
+    return k;
+  }
   const double cs = std::cos(state.slew.position);
   const double ss = std::sin(state.slew.position);
   const double cl = std::cos(state.luff.position);

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "liftsim/rt_core/crane_structure.h"
 #include "liftsim/rt_core/hanging_statics.h"
 #include "liftsim/rt_core/rigging/monitors.h"
 #include "liftsim/rt_core/rigging/rigging_loads.h"
@@ -105,11 +106,7 @@ void PlaceRestingPayloads(const Model& model, const Workspace& ws, State* state)
 State MakeInitialState(const Model& model) {
   State state;
   for (std::size_t i = 0; i < model.cranes.size(); ++i) {
-    CraneState& cs = state.cranes[i];
-    cs.slew.position = model.initial.cranes[i].slew_rad;
-    cs.luff.position = model.initial.cranes[i].luff_rad;
-    cs.jib.position = model.initial.cranes[i].jib_rad;
-    cs.rigging.winch.paid_out_m = model.initial.cranes[i].paid_out_m;
+    state.cranes[i] = InitialCraneState(model.initial.cranes[i]);
   }
   for (std::size_t k = 0; k < model.vessels.size(); ++k) {
     const VesselModel& vessel = model.vessels[k];

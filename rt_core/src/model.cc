@@ -38,9 +38,7 @@ void ComputeStaticTensions(Model* model) {
   for (int i = 0; i < nc; ++i) {
     const CraneModel& crane = model->cranes[i];
     CraneState& cs = state.cranes[i];
-    cs.slew.position = model->initial.cranes[i].slew_rad;
-    cs.luff.position = model->initial.cranes[i].luff_rad;
-    cs.jib.position = model->initial.cranes[i].jib_rad;
+    cs = InitialCraneState(model->initial.cranes[i]);
     // A "just taut" start (<= 0) has no length yet: the statics use the upper hook limit's.
     cs.rigging.winch.paid_out_m =
         std::max(model->initial.cranes[i].paid_out_m, crane.rigging.winch.min_paid_out_m);
@@ -80,10 +78,7 @@ void TakeCranesOutOfTheHulls(Model* model, std::ostringstream& err) {
   const int nv = static_cast<int>(model->vessels.size());
   for (int i = 0; i < nc && i < static_cast<int>(model->initial.cranes.size()); ++i) {
     CraneModel& c = model->cranes[i];
-    CraneState cs;
-    cs.slew.position = model->initial.cranes[i].slew_rad;
-    cs.luff.position = model->initial.cranes[i].luff_rad;
-    cs.jib.position = model->initial.cranes[i].jib_rad;
+    const CraneState cs = InitialCraneState(model->initial.cranes[i]);
     crane::CraneData scratch;
     c.reference_inertia =
         c.tree.num_bodies > 0 ? CraneCompositeInertia(c, cs, &scratch) : crane::SpatialInertia{};
@@ -183,7 +178,12 @@ std::string FinalizeModel(Model* model) {
     if (c.payload_index >= static_cast<int>(model->payloads.size())) {
       err << "crane " << c.id << ": payload index out of range; ";
     }
-    if (!(c.boom_length_m > 0.0)) err << "crane " << c.id << ": boom length must be positive; ";
+    if (c.kind == CraneKind::kBoom && !(c.boom_length_m > 0.0)) {
+      err << "crane " << c.id << ": boom length must be positive; ";
+    }
+    if (c.kind == CraneKind::kGantry && c.has_jib) {
+      err << "crane " << c.id << ": a gantry crane has no jib; ";
+    }
     const rigging::WinchModel& w = c.rigging.winch;
     c.hoist = {w.max_line_speed_mps, w.max_accel_mps2, w.min_paid_out_m, w.max_paid_out_m, true};
     const double payload_mass =

@@ -62,6 +62,8 @@ std::uint64_t StateHash(const State& state) noexcept {
     h.Add(c.slew);
     h.Add(c.luff);
     h.Add(c.jib);
+    h.Add(c.travel);
+    h.Add(c.trolley);
     const rigging::WinchState& w = c.rigging.winch;
     h.Add(w.paid_out_m);
     h.Add(w.speed_mps);

@@ -67,14 +67,13 @@ void ApplyInputs(const Model& model, const Inputs& inputs, State* state, Workspa
     // joint acceleration the crane's dynamics (stage 5) take as prescribed.
     crane::JointVector& qdd = ws->qdd[i];
     qdd.resize(crane.tree.num_dofs);
-    const auto drive = [&](const DriveLimits& limits, double command, DriveState* d, int dof) {
-      const double before = d->speed;
-      UpdateDriveSpeed(limits, command, cmd.emergency_stop, model.dt_s, d);
-      qdd[dof] = (d->speed - before) / model.dt_s;
-    };
-    drive(crane.slew, cmd.slew, &cs.slew, kSlewDof);
-    drive(crane.luff, cmd.luff, &cs.luff, kLuffDof);
-    if (crane.has_jib) drive(crane.jib, cmd.jib, &cs.jib, kJibDof);
+    for (int dof = 0; dof < crane.tree.num_dofs; ++dof) {
+      DriveState& d = CraneDrive(crane, &cs, dof);
+      const double before = d.speed;
+      UpdateDriveSpeed(CraneDriveLimits(crane, dof), CraneDriveCommand(crane, cmd, dof),
+                       cmd.emergency_stop, model.dt_s, &d);
+      qdd[dof] = (d.speed - before) / model.dt_s;
+    }
     crane_control::HoistMeasurement m;
     m.tip = TipVertical(crane, *state, cs);
     m.paid_out_m = cs.rigging.winch.paid_out_m;
@@ -107,7 +106,9 @@ void Kinematics(const Model& model, const State& state, Workspace* ws) noexcept 
       ws->X_WT[i] = {vs.X_WV.q_AB * crane.X_VC.q_AB, vs.X_WV * p_VT};
       ws->v_WT_W[i] = vs.X_WV.q_AB * (v_WV_V + w_WV_V.cross(p_VT) + v_VT_V);
     }
-    ws->q_WB[i] = rigging::BoomPlaneRotation(ws->X_WT[i].q_AB, state.cranes[i].slew.position);
+    // A gantry's "boom plane" is its rails' vertical plane (offlead along the rails).
+    const double slew = crane.kind == CraneKind::kGantry ? 0.0 : state.cranes[i].slew.position;
+    ws->q_WB[i] = rigging::BoomPlaneRotation(ws->X_WT[i].q_AB, slew);
     CraneJointState(crane, state.cranes[i], &ws->q[i], &ws->qd[i]);
   }
 }
@@ -416,9 +417,8 @@ void Integrate(const Model& model, const Workspace& ws, State* state) noexcept {
   for (int i = 0; i < nc; ++i) {
     CraneState& cs = state->cranes[i];
     const CraneModel& crane = model.cranes[i];
-    IntegrateDrive(crane.slew, dt, &cs.slew);
-    IntegrateDrive(crane.luff, dt, &cs.luff);
-    if (crane.has_jib) IntegrateDrive(crane.jib, dt, &cs.jib);
+    for (int dof = 0; dof < crane.tree.num_dofs; ++dof)
+      IntegrateDrive(CraneDriveLimits(crane, dof), dt, &CraneDrive(crane, &cs, dof));
     rigging::IntegrateWinch(crane.rigging.winch, dt, &cs.rigging.winch);
     rigging::IntegrateHook(crane.rigging, ws.rigging[i], dt, &cs.rigging.hook);
   }
@@ -500,10 +500,19 @@ void FillOutputs(const Model& model, const State& state, const Workspace& ws,
     o.luff_rate_radps = cs.luff.speed;
     o.jib_rad = cs.jib.position;
     o.jib_rate_radps = cs.jib.speed;
+    o.travel_m = cs.travel.position;
+    o.travel_rate_mps = cs.travel.speed;
+    o.trolley_m = cs.trolley.position;
+    o.trolley_rate_mps = cs.trolley.speed;
     const crane::CraneData& cd = ws.crane_data[i];
-    o.slew_torque_Nm = cd.tau[kSlewDof];
-    o.luff_torque_Nm = cd.tau[kLuffDof];
-    o.jib_torque_Nm = crane.has_jib ? cd.tau[kJibDof] : 0.0;
+    if (crane.kind == CraneKind::kGantry) {
+      o.travel_force_N = cd.tau[kTravelDof];
+      o.trolley_force_N = cd.tau[kTrolleyDof];
+    } else {
+      o.slew_torque_Nm = cd.tau[kSlewDof];
+      o.luff_torque_Nm = cd.tau[kLuffDof];
+      o.jib_torque_Nm = crane.has_jib ? cd.tau[kJibDof] : 0.0;
+    }
     const crane::Force base_C =
         crane::SpatialTransform::FromRigidTransform(crane.X_VC).ActInv(cd.wrench_on_base);
     o.base_force_C = base_C.linear;

@@ -41,5 +41,20 @@ TEST(CraneKinematics, TipVelocityMatchesFiniteDifference) {
   EXPECT_TRUE(HoistTipInBase(Crane(), s).v_CT_C.isApprox(fd, 1e-6));
 }
 
+// A gantry crane's tip is its trolley's hoist point; travel and trolley are not mixed up.
+TEST(CraneKinematics, GantryTipIsTheTrolleysHoistPoint) {
+  CraneModel c;
+  c.kind = CraneKind::kGantry;
+  c.gantry.height_m = 40.0;
+  c.gantry.p_hoist_m = Vec3(0.5, -0.25, -2.0);
+  CraneState s;
+  s.travel = {12.0, 0.4};
+  s.trolley = {-7.0, -0.2};
+  s.slew.position = 1.0;  // unused by a gantry crane
+  const TipKinematics k = HoistTipInBase(c, s);
+  EXPECT_EQ(k.p_CT, Vec3(12.5, -7.25, 38.0));
+  EXPECT_EQ(k.v_CT_C, Vec3(0.4, -0.2, 0.0));
+}
+
 }  // namespace
 }  // namespace liftsim

@@ -107,14 +107,20 @@ std::string BuildGantryCrane(const GantryCraneParams& p, CraneTree* tree) {
   tree->id = p.id;
   const std::string who = "gantry crane '" + p.id + "': ";
   if (!Positive(p.span_m) || !Positive(p.height_m)) return who + "span and height must be positive";
-  if (!Positive(p.girder_mass_kg) || !Positive(p.girder_width_m) || !Positive(p.girder_depth_m))
-    return who + "girder mass and section must be positive";
+  // Massless parts are allowed, as for the boom crane (prescribed motion takes them).
+  if (!std::isfinite(p.girder_mass_kg) || p.girder_mass_kg < 0.0 ||
+      (p.girder_mass_kg > 0.0 && (!Positive(p.girder_width_m) || !Positive(p.girder_depth_m))))
+    return who + "girder mass must be non-negative and its section positive";
   if (!std::isfinite(p.leg_mass_kg) || p.leg_mass_kg < 0.0 ||
       (p.leg_mass_kg > 0.0 && !Positive(p.leg_width_m)))
     return who + "leg mass must be non-negative and leg width positive";
-  if (std::string e = CheckBox("trolley", p.trolley.body, true); !e.empty()) return who + e;
+  if (std::string e = CheckBox("trolley", p.trolley.body, false); !e.empty()) return who + e;
   if (p.has_second_trolley)
-    if (std::string e = CheckBox("trolley2", p.trolley2.body, true); !e.empty()) return who + e;
+    if (std::string e = CheckBox("trolley2", p.trolley2.body, false); !e.empty()) return who + e;
+  if (!p.trolley.p_rail_m.allFinite() || !p.trolley.p_hoist_m.allFinite() ||
+      !p.trolley2.p_rail_m.allFinite() || !p.trolley2.p_hoist_m.allFinite() ||
+      !p.X_VC.p_AB.allFinite())
+    return who + "positions must be finite";
   if (std::abs(p.X_VC.q_AB.norm() - 1.0) > 1e-6) return who + "X_VC rotation is not unit";
 
   // Portal = girder + two legs, summed about the gantry frame's origin.

@@ -65,5 +65,18 @@ TEST(LoadChart, RadiusFromBoomGeometry) {
   EXPECT_NEAR(HookRadius(crane, s), 31.5, 1e-12);
 }
 
+// A gantry crane's radius is the hook's outreach from the rails' centre line: the trolley's
+// position across the span, whatever the travel.
+TEST(LoadChart, GantryRadiusIsTheTrolleysOutreach) {
+  CraneModel crane;
+  crane.kind = CraneKind::kGantry;
+  crane.gantry.height_m = 50.0;
+  crane.gantry.p_hoist_m = Vec3(0.0, 1.0, -1.5);
+  CraneState s;
+  s.travel.position = 40.0;
+  s.trolley.position = -12.0;
+  EXPECT_NEAR(HookRadius(crane, s), 11.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace liftsim::crane_control

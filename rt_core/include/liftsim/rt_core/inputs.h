@@ -18,9 +18,11 @@ struct CraneCommand {
   double luff = 0.0;
   double hoist = 0.0;
   bool emergency_stop = false;  // all drives of this crane stop at once (brakes)
-  // Added for the joystick functions (io/joystick_mapping.h); the step does not use them yet.
-  double jib = 0.0;                       // [-1, 1], > 0: jib (knuckle) angle increases
-  bool ahc_enabled = false;               // active heave compensation switched on
+  // The joystick functions beyond the three axes (io/joystick_mapping.h).
+  double jib = 0.0;          // [-1, 1], > 0: jib (knuckle) angle increases
+  double travel = 0.0;       // [-1, 1] a gantry crane's portal, > 0 along +x of its rails
+  double trolley = 0.0;      // [-1, 1] a gantry crane's trolley, > 0 along +y across the girder
+  bool ahc_enabled = false;  // active heave compensation switched on
   bool constant_tension_enabled = false;  // constant-tension mode switched on
   // The operator's MOPS (manual overload protection) switch is on: the winch lets the load go
   // at the MOPS tension, whatever the hoist lever says (a load snagged on a departing deck).

@@ -121,15 +121,40 @@ struct CraneStructure {
   double jib_depth_m = 0.0;
 };
 
-// A slewing, luffing boom crane (optionally with a knuckle jib) with its hoist rigging, mounted
-// on a vessel (or on the world when vessel_index < 0). Frames: C is the crane base (on deck, z
-// up, x along the boom at slew 0); the boom foot is at p_CF; the boom tip is at boom_length along
-// the boom from the foot, at the luff angle above C's x-y plane, after slewing about C's z axis.
-// With a jib, the jib is hinged at the boom tip (about the same axis as the boom) and the jib
-// angle is measured from the boom's line, positive folding up: the hoist's tip T is at
-// jib_length along the direction luff + jib. Without one, T is the boom tip.
+// What a crane is: a slewing, luffing boom crane (optionally with a knuckle jib), or a gantry
+// (goliath) crane whose portal travels on rails and whose trolley runs across its girder.
+enum class CraneKind { kBoom, kGantry };
+
+// A gantry crane's portal and trolley (crane/crane_builders.h, BuildGantryCrane). Its base frame
+// C is the rail frame: x along the rails, z up, origin at rail level mid-span at travel 0. The
+// portal (a girder across the span at height_m, on two legs) travels along x_C; the trolley runs
+// along y_C on the girder, its frame's origin on the girder's centre line at height_m; the hoist
+// rope leaves the trolley at p_hoist. Masses may be zero (a massless structure, as for
+// CraneStructure).
+struct GantryGeometry {
+  double span_m = 0.0;    // between the legs' centre lines
+  double height_m = 0.0;  // rail level to the trolley's frame
+  double girder_mass_kg = 0.0;
+  double girder_width_m = 0.0;  // along the rails
+  double girder_depth_m = 0.0;  // vertical
+  double leg_mass_kg = 0.0;     // each of the two legs
+  double leg_width_m = 0.0;
+  crane::BoxPart trolley;         // the trolley's body, centre in the trolley frame
+  Vec3 p_hoist_m = Vec3::Zero();  // where the hoist rope leaves the trolley, in its frame
+};
+
+// A crane with its hoist rigging, mounted on a vessel (or on the world when vessel_index < 0).
+// Boom crane (kind kBoom): C is the crane base (on deck, z up, x along the boom at slew 0); the
+// boom foot is at p_CF; the boom tip is at boom_length along the boom from the foot, at the luff
+// angle above C's x-y plane, after slewing about C's z axis. With a jib, the jib is hinged at the
+// boom tip (about the same axis as the boom) and the jib angle is measured from the boom's line,
+// positive folding up: the hoist's tip T is at jib_length along the direction luff + jib.
+// Without one, T is the boom tip. Gantry crane (kind kGantry): see GantryGeometry; its drives
+// are travel and trolley (slew, luff, jib and the boom's members are unused), T is the trolley's
+// hoist point.
 struct CraneModel {
   std::string id;
+  CraneKind kind = CraneKind::kBoom;
   int vessel_index = -1;
   RigidTransform X_VC;       // crane base in the vessel frame (or in W for a fixed crane)
   Vec3 p_CF = Vec3::Zero();  // boom foot pivot in C at slew 0 [m]
@@ -140,6 +165,11 @@ struct CraneModel {
   double jib_length_m = 0.0;
   DriveLimits jib;  // jib angle relative to the boom line [rad]
   CraneStructure structure;
+  // A gantry crane's portal and trolley, and its drives: the portal's travel along the rails
+  // (x_C) and the trolley's position across the girder (y_C, 0 at mid-span) [m].
+  GantryGeometry gantry;
+  DriveLimits travel;
+  DriveLimits trolley;
   // Winch (speed, power, brake, hook limits), n-fall reeved hoist wire, hook block and slings to
   // the payload's padeyes, or the single wire to its attachment point (rigging/rigging_model.h).
   rigging::RiggingModel rigging;
@@ -151,8 +181,8 @@ struct CraneModel {
   // the winch), as the crane control laws take it.
   DriveLimits hoist;
   // Derived by FinalizeModel(): the kinematic tree (crane/kinematic_tree.h; dofs slew, luff and
-  // jib), the site where the hoist rope leaves the tip, and the crane's composite rigid-body
-  // inertia in its base frame (V, or W) in the initial configuration.
+  // jib, or travel and trolley), the site where the hoist rope leaves the tip, and the crane's
+  // composite rigid-body inertia in its base frame (V, or W) in the initial configuration.
   crane::CraneTree tree;
   int hoist_site = -1;
   crane::SpatialInertia reference_inertia;
@@ -181,7 +211,9 @@ struct InitialConditions {
     double slew_rad = 0.0;
     double luff_rad = 0.0;
     double paid_out_m = 0.0;
-    double jib_rad = 0.0;  // a crane with a knuckle jib
+    double jib_rad = 0.0;    // a crane with a knuckle jib
+    double travel_m = 0.0;   // a gantry crane: the portal's position on the rails
+    double trolley_m = 0.0;  // a gantry crane: the trolley's position across the girder
   };
   std::vector<Crane> cranes;  // one per CraneModel
   // A payload given a pose starts there at rest (on a deck, held by contacts), with the hook of

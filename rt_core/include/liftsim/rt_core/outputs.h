@@ -39,6 +39,14 @@ struct CraneOutputs {
   double slew_torque_Nm = 0.0;
   double luff_torque_Nm = 0.0;
   double jib_torque_Nm = 0.0;
+  // A gantry crane's drives (0 for a boom crane): positions [m], speeds [m/s] and the forces
+  // the travel and trolley drives deliver [N].
+  double travel_m = 0.0;
+  double travel_rate_mps = 0.0;
+  double trolley_m = 0.0;
+  double trolley_rate_mps = 0.0;
+  double travel_force_N = 0.0;
+  double trolley_force_N = 0.0;
   // The crane's load on its base at the slew bearing, in the base frame C: force [N] and moment
   // about C's origin [N m] (weight, inertia and the hoist's pull; the pedestal's design load).
   Vec3 base_force_C = Vec3::Zero();
@@ -54,8 +62,10 @@ struct CraneOutputs {
   int num_slings = 0;
   std::array<double, rigging::kMaxSlings> sling_tension_N{};
   std::array<bool, rigging::kMaxSlings> sling_slack{};
-  int slack_events = 0;       // taut -> slack transitions of the rope and slings, since the start
-  int snap_events = 0;        // snap loads (rigging/monitors.h), since the start
+  int slack_events = 0;  // taut -> slack transitions of the rope and slings, since the start
+  int snap_events = 0;   // snap loads (rigging/monitors.h), since the start
+  // A gantry crane's "boom plane" is the vertical plane along its rails (x_C): offlead along the
+  // rails (> 0 towards +x_C), sidelead across them (> 0 towards +y_C).
   double offlead_rad = 0.0;   // hoist wire in the boom plane, > 0 with the load outboard
   double sidelead_rad = 0.0;  // out of the boom plane, > 0 towards positive slew
   bool brake_engaged = false;

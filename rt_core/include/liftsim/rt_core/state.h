@@ -35,7 +35,9 @@ struct DriveState {
 struct CraneState {
   DriveState slew;
   DriveState luff;
-  DriveState jib;  // the knuckle jib (stays 0 without one)
+  DriveState jib;      // the knuckle jib (stays 0 without one)
+  DriveState travel;   // a gantry crane's portal on its rails (stays 0 for a boom crane)
+  DriveState trolley;  // a gantry crane's trolley across its girder
   rigging::RiggingState rigging;
   crane_control::CraneControlState control;  // LMI alarms, AHC and constant-tension states
 };

@@ -20,6 +20,8 @@ double SafeWorkingLoad(const CraneControlModel& model, double radius_m, double h
 
 // Radius: horizontal distance from the slew axis (z of C) to the boom tip,
 //   r = |(p_CT.x, p_CT.y)|, with p_CT from HoistTipInBase.
+// A gantry crane's is the hoist's outreach from the rails' centre line, r = |p_CT.y| (its chart
+// gives the capacity across the span, usually one value; travel does not change it).
 double HookRadius(const CraneModel& crane, const CraneState& state) noexcept;
 
 }  // namespace liftsim::crane_control

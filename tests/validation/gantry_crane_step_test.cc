@@ -1,0 +1,187 @@
+// Issue 4: a gantry (goliath) crane through rt_core's Step: its portal travels on rails, its
+// trolley runs across the girder, both drives prescribed to the crane's tree (crane/dynamics.h).
+// Independent references:
+// - the drives' start forces are the moving masses times the acceleration (the load hangs
+//   straight at the first step, so its wire pulls straight down), and at rest the rails carry
+//   the weights;
+// - while the load swings, each drive's force is the rate of change of the momentum it drives:
+//   trolley force = m_trolley a_trolley + m_load a_load,y (trolley and load together), travel
+//   force = (m_portal + m_trolley) a_travel + m_load a_load,x, with the load's acceleration from
+//   its own velocity record (Newton's second law on the subsystem, not the crane's RNEA);
+// - on a floating box, running the trolley across the deck heels the vessel as its restoring
+//   matrix says for the moved centre of gravity, C [z roll pitch] = dM.
+
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "liftsim/rt_core/box_hull.h"
+#include "liftsim/rt_core/crane_structure.h"
+#include "liftsim/rt_core/step.h"
+#include "step_sim.h"
+#include "validation_cranes.h"
+
+namespace liftsim {
+namespace {
+
+using Sim = validation::StepSim;
+
+double PortalMass(const GantryGeometry& g) {
+  return g.girder_mass_kg + 2.0 * g.leg_mass_kg;
+}
+
+// The goliath crane on the world, holding a 150 t block on 20 m of wire at mid-span.
+Model ShipyardLift() {
+  Model m;
+  m.cranes.push_back(validation::GoliathCrane(-1, Vec3::Zero()));
+  m.payloads.push_back(MakeBoxPayload("block", Vec3(12.0, 10.0, 4.0), 150e3));
+  InitialConditions::Crane ic;
+  ic.paid_out_m = 20.0;
+  m.initial.cranes.push_back(ic);
+  return m;
+}
+
+TEST(GantryCraneStep, AtRestTheRailsCarryTheWeightsAndTheDrivesNothing) {
+  Sim sim(ShipyardLift());
+  sim.Run(1);
+  const CraneModel& c = sim.model.cranes[0];
+  const CraneOutputs& o = sim.out.cranes[0];
+  const double g = sim.model.gravity_mps2;
+  const double crane_mass = PortalMass(c.gantry) + c.gantry.trolley.mass_kg;
+  std::printf("at rest: hook load %.6e N (weight %.6e N), rails Fz %.6e N (statics %.6e N)\n",
+              o.hook_load_N, 150e3 * g, o.base_force_C.z(), -(crane_mass * g + o.hook_load_N));
+  EXPECT_NEAR(o.hook_load_N / (150e3 * g), 1.0, 1e-6);
+  EXPECT_NEAR(o.base_force_C.z() / -(crane_mass * g + o.hook_load_N), 1.0, 1e-9);
+  EXPECT_NEAR(o.travel_force_N, 0.0, 1e-9 * o.hook_load_N);
+  EXPECT_NEAR(o.trolley_force_N, 0.0, 1e-9 * o.hook_load_N);
+  // The hook hangs below the trolley's hoist point: (travel, trolley, height) + p_hoist.
+  EXPECT_NEAR(sim.out.payloads[0].X_WL.p_AB.x(), 0.0, 1e-9);
+  EXPECT_NEAR(sim.out.payloads[0].X_WL.p_AB.y(), 0.0, 1e-9);
+  EXPECT_NEAR(o.radius_m, 0.0, 1e-12);
+}
+
+TEST(GantryCraneStep, StartForcesAreTheMovingMassesTimesTheAcceleration) {
+  Sim sim(ShipyardLift());
+  sim.inputs.cranes[0].travel = 1.0;
+  sim.inputs.cranes[0].trolley = -1.0;
+  sim.Run(1);
+  const CraneModel& c = sim.model.cranes[0];
+  const CraneOutputs& o = sim.out.cranes[0];
+  const double m_trolley = c.gantry.trolley.mass_kg;
+  const double travel = (PortalMass(c.gantry) + m_trolley) * c.travel.max_accel;
+  const double trolley = -m_trolley * c.trolley.max_accel;
+  std::printf("start: travel force %.6e N (M a %.6e N), trolley force %.6e N (m a %.6e N)\n",
+              o.travel_force_N, travel, o.trolley_force_N, trolley);
+  EXPECT_NEAR(o.travel_force_N / travel, 1.0, 1e-9);
+  EXPECT_NEAR(o.trolley_force_N / trolley, 1.0, 1e-9);
+  EXPECT_NEAR(o.travel_rate_mps, c.travel.max_accel * sim.model.dt_s, 1e-15);
+  EXPECT_NEAR(o.trolley_rate_mps, -c.trolley.max_accel * sim.model.dt_s, 1e-15);
+}
+
+// Travel and trolley accelerate, run and stop while the block swings; at every step each drive's
+// force equals the momentum change of what it drives. The step integrates semi-implicitly
+// (velocities first, with the accelerations of the step's starting state), so the block's
+// acceleration over a step is (v_next - v) / dt exactly.
+TEST(GantryCraneStep, DriveForcesWhileTheLoadSwingsAreTheMomentumChangeTheyDrive) {
+  Sim sim(ShipyardLift());
+  const CraneModel& c = sim.model.cranes[0];
+  const double dt = sim.model.dt_s;
+  const double m_trolley = c.gantry.trolley.mass_kg;
+  const double m_load = sim.model.payloads[0].mass_kg;
+  const double m_travel = PortalMass(c.gantry) + m_trolley;
+  double worst_trolley = 0.0, worst_travel = 0.0, peak_trolley = 0.0, peak_travel = 0.0;
+  double max_swing = 0.0;
+  const auto run = [&](double travel_cmd, double trolley_cmd, int steps) {
+    sim.inputs.cranes[0].travel = travel_cmd;
+    sim.inputs.cranes[0].trolley = trolley_cmd;
+    for (int i = 0; i < steps; ++i) {
+      const Vec3 v_load = sim.state.payloads[0].v_WL_W;
+      const double v_travel = sim.state.cranes[0].travel.speed;
+      const double v_trolley = sim.state.cranes[0].trolley.speed;
+      sim.StepOnce();
+      const Vec3 a_load = (sim.state.payloads[0].v_WL_W - v_load) / dt;
+      const double a_travel = (sim.state.cranes[0].travel.speed - v_travel) / dt;
+      const double a_trolley = (sim.state.cranes[0].trolley.speed - v_trolley) / dt;
+      const CraneOutputs& o = sim.out.cranes[0];
+      const double trolley = m_trolley * a_trolley + m_load * a_load.y();
+      const double travel = m_travel * a_travel + m_load * a_load.x();
+      worst_trolley = std::max(worst_trolley, std::abs(o.trolley_force_N - trolley));
+      worst_travel = std::max(worst_travel, std::abs(o.travel_force_N - travel));
+      peak_trolley = std::max(peak_trolley, std::abs(o.trolley_force_N));
+      peak_travel = std::max(peak_travel, std::abs(o.travel_force_N));
+      max_swing = std::max(max_swing, std::hypot(o.offlead_rad, o.sidelead_rad));
+    }
+  };
+  run(1.0, 0.6, 8000);  // accelerate and run (travel to 0.5 m/s, trolley to 0.3 m/s)
+  run(0.0, 0.0, 8000);  // stop: the block swings on
+  run(-0.5, 1.0, 6000);
+  std::printf(
+      "swinging load (up to %.3f deg): trolley force vs momentum change %.2e N of %.3e N peak, "
+      "travel %.2e N of %.3e N peak\n",
+      max_swing * 180.0 / std::numbers::pi, worst_trolley, peak_trolley, worst_travel, peak_travel);
+  EXPECT_GT(max_swing, 0.005);  // test premise: the block does swing
+  EXPECT_GT(peak_trolley, 1.5 * m_trolley * c.trolley.max_accel);  // the swing loads the drive
+  EXPECT_LT(worst_trolley, 1e-9 * peak_trolley);
+  EXPECT_LT(worst_travel, 1e-9 * peak_travel);
+}
+
+BoxVesselSpec Osv(double damping_ratio) {
+  BoxVesselSpec s;
+  s.id = "osv";
+  s.hull = {82.8, 19.2, 6.0, 8.0};
+  s.p_VG = Vec3(0.0, 0.0, 1.3);
+  s.radii_of_gyration_m = Vec3(6.72, 20.7, 20.7);
+  s.damping_ratio = Vec6::Constant(damping_ratio);
+  s.mooring_stiffness = Vec3(5e4, 5e4, 5e8);
+  return s;
+}
+
+// A deck gantry across the box OSV's deck (rails along x at 20 m aft, span 16 m, trolley 18 m
+// above the deck, 40 t): the trolley runs 6 m to +y (port), and the vessel heels.
+TEST(GantryCraneStep, RunningTheTrolleyAcrossTheDeckHeelsTheVesselAsItsRestoringSays) {
+  Model m;
+  m.vessels.push_back(MakeBoxVessel(Osv(0.3), 1025.0, 9.80665));
+  CraneModel c = validation::GoliathCrane(0, Vec3(-20.0, 0.0, 2.0));
+  c.gantry.span_m = 16.0;
+  c.gantry.height_m = 18.0;
+  c.gantry.girder_mass_kg = 60e3;
+  c.gantry.girder_width_m = 2.0;
+  c.gantry.girder_depth_m = 2.5;
+  c.gantry.leg_mass_kg = 20e3;
+  c.gantry.leg_width_m = 1.5;
+  c.gantry.trolley = {40e3, Vec3(4.0, 4.0, 2.0), Vec3(0.0, 0.0, 1.0)};
+  c.trolley = {0.3, 0.1, -6.0, 6.0, true};
+  c.payload_index = -1;
+  m.cranes.push_back(c);
+  m.initial.cranes.push_back({});
+  Sim sim(std::move(m));
+  const CraneState cs0 = sim.state.cranes[0];
+  sim.inputs.cranes[0].trolley = 1.0;  // to the end stop at +6 m
+  sim.Run(40000);
+  sim.inputs.cranes[0].trolley = 0.0;
+  sim.Run(150000);
+  ASSERT_NEAR(sim.state.cranes[0].trolley.position, 6.0, 1e-12);
+  const double g = sim.model.gravity_mps2;
+  crane::CraneData scratch;
+  const auto first_moment = [&](const CraneState& cs) {
+    const crane::SpatialInertia I = CraneCompositeInertia(sim.model.cranes[0], cs, &scratch);
+    return Vec3(I.mass * I.com);
+  };
+  const Vec3 dS = first_moment(sim.state.cranes[0]) - first_moment(cs0);
+  const Mat3 C = sim.model.vessels[0].restoring.block<3, 3>(2, 2);
+  const Vec3 expected = C.lu().solve(Vec3(0.0, -g * dS.y(), g * dS.x()));
+  const RollPitchYaw rpy = sim.out.vessels[0].rpy_WV;
+  std::printf("trolley 6 m across: roll %.5f deg (restoring %.5f deg, %+.3f %%), pitch %.2e rad\n",
+              rpy.roll_rad * 180 / std::numbers::pi, expected.y() * 180 / std::numbers::pi,
+              100 * (rpy.roll_rad / expected.y() - 1), rpy.pitch_rad);
+  EXPECT_NEAR(dS.y(), 40e3 * 6.0, 1e-6);  // only the trolley moved
+  EXPECT_GT(std::abs(expected.y()), 0.005);
+  EXPECT_NEAR(rpy.roll_rad / expected.y(), 1.0, 0.01);
+  EXPECT_NEAR(rpy.pitch_rad, expected.z(), 0.01 * std::abs(expected.y()));
+}
+
+}  // namespace
+}  // namespace liftsim
