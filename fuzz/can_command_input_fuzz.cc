@@ -4,7 +4,8 @@
 // gain, deadband, response curve and source address; e-stop, deadman and toggle buttons; any
 // watchdog timeout, crane index, frame budget per step and step period.
 // Invariants, after every Poll:
-// - commands never leave their limits: slew, luff, hoist and jib finite, in [-1, 1], never -0.0;
+// - commands never leave their limits: slew, luff, hoist, jib, travel and trolley finite, in
+//   [-1, 1], never -0.0; an unbound jib, travel or trolley is left as it was;
 // - an axis moves only while its message is live: a frame of it (J1939 PGN or 11-bit id, source
 //   address, DLC) was consumed less than the watchdog timeout ago; all axes are 0 while a
 //   watchdog has tripped, the e-stop is latched, or a required deadman is not held; the command's
@@ -192,6 +193,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   mapping.luff = PickAxis(&in);
   mapping.hoist = PickAxis(&in);
   mapping.jib = PickAxis(&in);
+  mapping.travel = PickAxis(&in);
+  mapping.trolley = PickAxis(&in);
   mapping.emergency_stop = PickButton(&in);
   mapping.deadman = PickButton(&in);
   mapping.ahc_toggle = PickButton(&in);
@@ -217,16 +220,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   LogFrameSource source(frames);
   CanCommandInput input(&source, config, consumed.get());
 
-  const AxisBinding* axes[4] = {&mapping.slew, &mapping.luff, &mapping.hoist, &mapping.jib};
-  std::array<MessageKey, 4> keys;
-  std::array<bool, 4> fed{};
-  std::array<std::int64_t, 4> last_fed_ns{};
-  for (std::size_t a = 0; a < 4; ++a)
+  constexpr std::size_t kAxes = 6;
+  const AxisBinding* axes[kAxes] = {&mapping.slew, &mapping.luff,   &mapping.hoist,
+                                    &mapping.jib,  &mapping.travel, &mapping.trolley};
+  std::array<MessageKey, kAxes> keys;
+  std::array<bool, kAxes> fed{};
+  std::array<std::int64_t, kAxes> last_fed_ns{};
+  for (std::size_t a = 0; a < kAxes; ++a)
     keys[a] = KeyOf(*axes[a]);
 
   Inputs inputs;
   for (CraneCommand& c : inputs.cranes)
-    c.slew = c.luff = c.hoist = c.jib = kSentinel;
+    c.slew = c.luff = c.hoist = c.jib = c.travel = c.trolley = kSentinel;
   std::size_t next_frame = 0;
   std::uint64_t total_consumed = 0;
   const std::int64_t first_ns = frames.empty() ? 0 : frames.front().time_ns;
@@ -249,7 +254,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       FUZZ_CHECK(c.frame.time_ns - first_ns <= now_ns);
       ++next_frame;
       ++this_step;
-      for (std::size_t a = 0; a < 4; ++a) {
+      for (std::size_t a = 0; a < kAxes; ++a) {
         if (IsBound(*axes[a]) && keys[a].Matches(c.frame.frame)) {
           fed[a] = true;
           last_fed_ns[a] = now_ns;
@@ -274,18 +279,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       const CraneCommand& was = before.cranes[static_cast<std::size_t>(crane)];
       if (!in_range || crane != config.crane_index) {
         FUZZ_CHECK(now.slew == was.slew && now.luff == was.luff && now.hoist == was.hoist &&
-                   now.jib == was.jib && now.emergency_stop == was.emergency_stop &&
-                   now.deadman == was.deadman && now.ahc_enabled == was.ahc_enabled &&
+                   now.jib == was.jib && now.travel == was.travel && now.trolley == was.trolley &&
+                   now.emergency_stop == was.emergency_stop && now.deadman == was.deadman &&
+                   now.ahc_enabled == was.ahc_enabled &&
                    now.constant_tension_enabled == was.constant_tension_enabled &&
                    now.mops_triggered == was.mops_triggered);
         continue;
       }
-      const double commands[4] = {now.slew, now.luff, now.hoist, now.jib};
+      const double commands[kAxes] = {now.slew, now.luff,   now.hoist,
+                                      now.jib,  now.travel, now.trolley};
+      const double previous[kAxes] = {was.slew, was.luff,   was.hoist,
+                                      was.jib,  was.travel, was.trolley};
       const bool stopped = k.watchdog_tripped || k.emergency_stop_latched ||
                            (mapping.deadman_required && !k.deadman_held);
-      for (std::size_t a = 0; a < 4; ++a) {
-        if (a == 3 && !IsBound(*axes[a])) {
-          FUZZ_CHECK(commands[a] == was.jib);  // an unbound jib is left to other providers
+      for (std::size_t a = 0; a < kAxes; ++a) {
+        if (a >= 3 && !IsBound(*axes[a])) {
+          // An unbound jib, travel or trolley is left to other providers.
+          FUZZ_CHECK(commands[a] == previous[a]);
           continue;
         }
         FUZZ_CHECK(Ok(commands[a]));

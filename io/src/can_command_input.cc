@@ -12,6 +12,11 @@
 namespace liftsim::io {
 namespace {
 
+// Axis indices (the order of the constructor's list).
+constexpr int kJibAxis = 3;
+constexpr int kTravelAxis = 4;
+constexpr int kTrolleyAxis = 5;
+
 constexpr int kEstop = 0;
 constexpr int kDeadman = 1;
 constexpr int kAhc = 2;
@@ -25,7 +30,7 @@ CanCommandInput::CanCommandInput(FrameSource* source, CanCommandInputConfig conf
     : source_(source), config_(std::move(config)), consumed_(consumed) {
   if (config_.max_frames_per_step < 1) config_.max_frames_per_step = 1;
   JoystickMapping& m = config_.mapping;
-  AxisBinding* axes[kAxes] = {&m.slew, &m.luff, &m.hoist, &m.jib};
+  AxisBinding* axes[kAxes] = {&m.slew, &m.luff, &m.hoist, &m.jib, &m.travel, &m.trolley};
   for (int i = 0; i < kAxes; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
     axes_[k] = nullptr;
@@ -273,7 +278,9 @@ void CanCommandInput::Poll(std::int64_t step, double time_s, Inputs* inputs) noe
   command.slew = out[0];
   command.luff = out[1];
   command.hoist = out[2];
-  if (axes_[3] != nullptr) command.jib = out[3];
+  if (axes_[kJibAxis] != nullptr) command.jib = out[kJibAxis];
+  if (axes_[kTravelAxis] != nullptr) command.travel = out[kTravelAxis];
+  if (axes_[kTrolleyAxis] != nullptr) command.trolley = out[kTrolleyAxis];
   if (buttons_[kEstop] != nullptr) command.emergency_stop = estop_latched_;
   if (buttons_[kDeadman] != nullptr) command.deadman = deadman_held;
   if (buttons_[kAhc] != nullptr) command.ahc_enabled = ahc_enabled_;

@@ -106,6 +106,8 @@ std::string ResolveDbcBindings(const DbcDatabase& db, JoystickMapping* m) {
       {"luff", &m->luff.dbc, m->luff.profile == JoystickProfile::kDbc},
       {"hoist", &m->hoist.dbc, m->hoist.profile == JoystickProfile::kDbc},
       {"jib", &m->jib.dbc, m->jib.profile == JoystickProfile::kDbc},
+      {"travel", &m->travel.dbc, m->travel.profile == JoystickProfile::kDbc},
+      {"trolley", &m->trolley.dbc, m->trolley.profile == JoystickProfile::kDbc},
       {"emergency_stop", &m->emergency_stop.dbc,
        m->emergency_stop.profile == JoystickProfile::kDbc},
       {"deadman", &m->deadman.dbc, m->deadman.profile == JoystickProfile::kDbc},
@@ -125,7 +127,8 @@ std::string CheckJoystickMapping(const JoystickMapping& m) {
   const struct {
     const char* name;
     const AxisBinding* b;
-  } axes[] = {{"slew", &m.slew}, {"luff", &m.luff}, {"hoist", &m.hoist}, {"jib", &m.jib}};
+  } axes[] = {{"slew", &m.slew}, {"luff", &m.luff},     {"hoist", &m.hoist},
+              {"jib", &m.jib},   {"travel", &m.travel}, {"trolley", &m.trolley}};
   for (const auto& a : axes) {
     if (std::string e = CheckAxis(*a.b); !e.empty()) return std::string(a.name) + ": " + e;
   }

@@ -140,13 +140,78 @@ TEST(CanCommandInputTest, DefaultMappingDrivesAllThreeAxes) {
   Inputs inputs;
   inputs.cranes[0].emergency_stop = true;  // set by someone else: left alone (e-stop unbound)
   inputs.cranes[0].jib = 0.25;             // jib unbound: left alone
+  inputs.cranes[0].travel = -0.5;          // travel and trolley unbound: left alone
+  inputs.cranes[0].trolley = 0.75;
   RunSteps(&input, 0, 1, &inputs);
   EXPECT_EQ(inputs.cranes[0].slew, -1.0);         // stick right: slew negative
   EXPECT_DOUBLE_EQ(inputs.cranes[0].luff, -0.5);  // stick forward: boom down
   EXPECT_EQ(inputs.cranes[0].hoist, 1.0);         // BJM2 stick back: hoist up
   EXPECT_TRUE(inputs.cranes[0].emergency_stop);
   EXPECT_EQ(inputs.cranes[0].jib, 0.25);
+  EXPECT_EQ(inputs.cranes[0].travel, -0.5);
+  EXPECT_EQ(inputs.cranes[0].trolley, 0.75);
   EXPECT_EQ(input.counters().frames_decoded, 4u);
+}
+
+TEST(CanCommandInputTest, GantryMappingDrivesTravelAndTrolley) {
+  // A goliath crane's console: BJM1 X (stick right) drives the portal along +x of its rails,
+  // BJM1 Y (stick forward) the trolley towards -y; BJM2 Y the hoist as by default; no slew, luff.
+  CanCommandInputConfig config = Config();
+  config.mapping.slew = {};
+  config.mapping.luff = {};
+  config.mapping.travel = J1939Axis(kPgnBjm1, JoystickAxis::kX, 1.0);
+  config.mapping.trolley = J1939Axis(kPgnBjm1, JoystickAxis::kY, -1.0);
+  ASSERT_EQ(CheckJoystickMapping(config.mapping), "");
+  LogFrameSource source({Bjm(kPgnBjm1, 0.51, 1.0, 0), Bjm(kPgnBjm2, 0, 0, 0),  // deflected
+                         Bjm(kPgnBjm1, 0, 0, 10 * kMs),                        // neutral
+                         Bjm(kPgnBjm1, 0.51, 1.0, 20 * kMs), Bjm(kPgnBjm2, 0, -1.0, 20 * kMs)});
+  CanCommandInput input(&source, config);
+  EXPECT_EQ(input.message_count(), 2);
+  Inputs inputs;
+  inputs.cranes[0].jib = 0.25;  // jib unbound: left alone
+  const auto c = RunSteps(&input, 0, 30, &inputs);
+  // Deflected at start-up: held at 0 until seen at neutral.
+  EXPECT_EQ(c[5].travel, 0.0);
+  EXPECT_EQ(c[5].trolley, 0.0);
+  EXPECT_DOUBLE_EQ(c[25].travel, 0.5);
+  EXPECT_EQ(c[25].trolley, -1.0);
+  EXPECT_EQ(c[25].hoist, 1.0);
+  EXPECT_EQ(c[25].slew, 0.0);  // unbound: written as 0
+  EXPECT_EQ(c[25].luff, 0.0);
+  EXPECT_EQ(c[25].jib, 0.25);
+}
+
+TEST(CanCommandInputTest, EveryFunctionOnItsOwnMessageFits) {
+  // Six axes and five buttons, each from its own joystick: eleven messages.
+  CanCommandInputConfig config = Config();
+  JoystickMapping& m = config.mapping;
+  AxisBinding* axes[] = {&m.slew, &m.luff, &m.hoist, &m.jib, &m.travel, &m.trolley};
+  for (int i = 0; i < 6; ++i)
+    *axes[i] = J1939Axis(kPgnBjm1, JoystickAxis::kX, 1.0, 0x40 + i);
+  ButtonBinding* buttons[] = {&m.emergency_stop, &m.deadman, &m.ahc_toggle,
+                              &m.constant_tension_toggle, &m.mops_toggle};
+  for (int i = 0; i < 5; ++i)
+    *buttons[i] = BjmButton(kPgnBjm2, 1, 0x50 + i);
+  ASSERT_EQ(CheckJoystickMapping(m), "");
+  std::vector<TimedCanFrame> frames;  // each at neutral, then each deflected
+  for (int i = 0; i < 6; ++i)
+    frames.push_back(Bjm(kPgnBjm1, 0, 0, 0, static_cast<std::uint8_t>(0x40 + i)));
+  for (int i = 0; i < 6; ++i) {
+    frames.push_back(
+        Bjm(kPgnBjm1, 0.02 + 0.98 * 0.1 * (i + 1), 0, kMs, static_cast<std::uint8_t>(0x40 + i)));
+  }
+  LogFrameSource source(frames);
+  CanCommandInput input(&source, config);
+  EXPECT_EQ(input.message_count(), 11);
+  Inputs inputs;
+  RunSteps(&input, 0, 2, &inputs);
+  const CraneCommand& c = inputs.cranes[0];
+  EXPECT_NEAR(c.slew, 0.1, 1e-9);
+  EXPECT_NEAR(c.luff, 0.2, 1e-9);
+  EXPECT_NEAR(c.hoist, 0.3, 1e-9);
+  EXPECT_NEAR(c.jib, 0.4, 1e-9);
+  EXPECT_NEAR(c.travel, 0.5, 1e-9);
+  EXPECT_NEAR(c.trolley, 0.6, 1e-9);
 }
 
 TEST(CanCommandInputTest, SilentBjm2AfterItWasSeenNeutralisesEverything) {

@@ -23,6 +23,8 @@ TEST(JoystickMappingTest, DefaultBindingsAndSigns) {
   EXPECT_EQ(m.slew.source_address, kAnySourceAddress);
   EXPECT_EQ(m.slew.curve.kind, ResponseCurveKind::kLinear);
   EXPECT_FALSE(IsBound(m.jib));
+  EXPECT_FALSE(IsBound(m.travel));
+  EXPECT_FALSE(IsBound(m.trolley));
   EXPECT_FALSE(IsBound(m.emergency_stop));
   EXPECT_FALSE(IsBound(m.deadman));
   EXPECT_FALSE(m.deadman_required);
@@ -106,6 +108,19 @@ TEST(JoystickMappingTest, CheckRejectsBadMappings) {
               m->jib.pgn = kPgnBjm3;
             }),
             "jib: expo factor must be in [0, 1]");
+  EXPECT_EQ(
+      check([](JoystickMapping* m) { m->travel = J1939Axis(kPgnBjm1, JoystickAxis::kTheta, 1.0); }),
+      "travel: a BJM has no theta axis (EJM1 has)");
+  EXPECT_EQ(check([](JoystickMapping* m) {
+              m->trolley = J1939Axis(kPgnBjm2, JoystickAxis::kY, 1.0);
+              m->trolley.deadband = -0.1;
+            }),
+            "trolley: deadband must be in [0, 1)");
+  EXPECT_EQ(check([](JoystickMapping* m) {
+              m->trolley.profile = JoystickProfile::kDbc;
+              m->trolley.dbc.message = "Console";
+            }),
+            "trolley: DBC message 'Console' not resolved (no DBC file given?)");
   EXPECT_EQ(check([](JoystickMapping* m) { m->emergency_stop = BjmButton(kPgnBjm1, 13); }),
             "emergency_stop: button must be 1..12");
   EXPECT_EQ(check([](JoystickMapping* m) { m->deadman_required = true; }),
@@ -148,6 +163,38 @@ TEST(JoystickMappingTest, ResolvesDbcBindings) {
   m.hoist.dbc.signal = "Missing";
   EXPECT_EQ(ResolveDbcBindings(r.database, &m),
             "hoist: DBC message 'Console' has no signal 'Missing'");
+}
+
+// A gantry crane's travel and trolley: bound like the jib, resolved and checked by name.
+TEST(JoystickMappingTest, TravelAndTrolleyAreBoundResolvedAndChecked) {
+  const DbcLoadResult r = ParseDbc(R"(BO_ 1280 Console: 8 C
+ SG_ Travel : 0|16@1- (0.01,0) [-100|100] "%" liftsim
+ SG_ Trolley : 16|16@1- (0.01,0) [-100|100] "%" liftsim
+)",
+                                   "console.dbc");
+  ASSERT_TRUE(r.ok()) << r.error;
+  JoystickMapping m;
+  m.travel = J1939Axis(kPgnBjm3, JoystickAxis::kX, 1.0);
+  m.trolley.profile = JoystickProfile::kDbc;
+  m.trolley.dbc.message = "Console";
+  m.trolley.dbc.signal = "Trolley";
+  m.trolley.dbc.full = 100.0;
+  EXPECT_TRUE(IsBound(m.travel));
+  EXPECT_TRUE(IsBound(m.trolley));
+  EXPECT_EQ(CheckJoystickMapping(m),
+            "trolley: DBC message 'Console' not resolved (no DBC file "
+            "given?)");
+  EXPECT_EQ(ResolveDbcBindings(r.database, &m), "");
+  EXPECT_TRUE(m.trolley.dbc.resolved);
+  EXPECT_EQ(m.trolley.dbc.field.start_bit, 16);
+  EXPECT_EQ(CheckJoystickMapping(m), "");
+  EXPECT_EQ(MapAxis(m.travel, Stick(1.0, 0.0)), 1.0);
+  EXPECT_EQ(MapAxis(m.travel, Stick(0.0, 1.0)), 0.0);
+  m.travel.profile = JoystickProfile::kDbc;
+  m.travel.dbc.message = "Console";
+  m.travel.dbc.signal = "Portal";
+  EXPECT_EQ(ResolveDbcBindings(r.database, &m),
+            "travel: DBC message 'Console' has no signal 'Portal'");
 }
 
 }  // namespace

@@ -22,9 +22,10 @@
 //     - e-stop: a press of the e-stop button latches CraneCommand::emergency_stop (the step stops
 //       every drive at once); it is released only when the e-stop button is seen released and
 //       every bound axis is seen valid at neutral.
-//  4. Write: slew, luff and hoist of inputs->cranes[crane_index] always; jib, emergency_stop,
-//     deadman, ahc_enabled and constant_tension_enabled only when their function is bound (so
-//     other providers may own them). The other cranes are left as they are.
+//  4. Write: slew, luff and hoist of inputs->cranes[crane_index] always; jib, travel, trolley,
+//     emergency_stop, deadman, ahc_enabled, constant_tension_enabled and mops_triggered only
+//     when their function is bound (so other providers may own them). The other cranes are left
+//     as they are.
 //
 // Time: the step's simulation time is step * step_period_ns when step_period_ns > 0 (exact, the
 // project's "time is step * dt" rule; pass llround(model dt * 1e9)); otherwise llround(time_s *
@@ -106,7 +107,7 @@ class CanCommandInput final : public InputProvider {
   int message_count() const noexcept { return message_count_; }
 
  private:
-  static constexpr int kAxes = 4;     // slew, luff, hoist, jib
+  static constexpr int kAxes = 6;     // slew, luff, hoist, jib, travel, trolley
   static constexpr int kButtons = 5;  // e-stop, deadman, AHC, constant tension, MOPS
   static constexpr int kMaxMessages = kAxes + kButtons;
 

@@ -5,7 +5,9 @@
 //                                         from above = negative slew command
 //   BJM1 Y (stick forward > 0) -> luff, gain -1: stick forward = boom down = negative luff
 //   BJM2 Y (stick forward > 0) -> hoist, gain -1: stick forward = lower the hook = negative hoist
-// any source address, deadband 0.02, linear curve; jib and the buttons unbound, no deadman.
+// any source address, deadband 0.02, linear curve; jib, travel, trolley and the buttons unbound,
+// no deadman. travel and trolley drive a gantry crane's portal and trolley (a boom crane ignores
+// them, as a gantry crane ignores slew, luff and jib).
 //
 // An input names a message by profile: kBjm (BJM1/2/3, PGN given), kEjm (EJM1), or kDbc (any
 // message of a DBC file, resolved with ResolveDbcBindings before use), and a source address
@@ -93,9 +95,11 @@ struct JoystickMapping {
   AxisBinding luff = J1939Axis(kPgnBjm1, JoystickAxis::kY, -1.0);
   AxisBinding hoist = J1939Axis(kPgnBjm2, JoystickAxis::kY, -1.0);
   AxisBinding jib{};
-  ButtonBinding emergency_stop{};           // press: latches CraneCommand::emergency_stop
-  ButtonBinding deadman{};                  // held: CraneCommand::deadman
-  ButtonBinding ahc_toggle{};               // each press toggles CraneCommand::ahc_enabled
+  AxisBinding travel{};            // a gantry crane's portal along its rails: CraneCommand::travel
+  AxisBinding trolley{};           // its trolley across the girder: CraneCommand::trolley
+  ButtonBinding emergency_stop{};  // press: latches CraneCommand::emergency_stop
+  ButtonBinding deadman{};         // held: CraneCommand::deadman
+  ButtonBinding ahc_toggle{};      // each press toggles CraneCommand::ahc_enabled
   ButtonBinding constant_tension_toggle{};  // each press toggles constant_tension_enabled
   ButtonBinding mops_toggle{};              // each press toggles CraneCommand::mops_triggered
   bool deadman_required = false;            // motion only while the deadman button is held
