@@ -292,7 +292,7 @@ void ReadButton(const YAML::Node& node, const std::string& path, io::ButtonBindi
 }
 
 bool UsesDbc(const io::JoystickMapping& m) {
-  for (const io::AxisBinding* a : {&m.slew, &m.luff, &m.hoist, &m.jib}) {
+  for (const io::AxisBinding* a : {&m.slew, &m.luff, &m.hoist, &m.jib, &m.travel, &m.trolley}) {
     if (a->profile == io::JoystickProfile::kDbc) return true;
   }
   for (const io::ButtonBinding* b :
@@ -307,13 +307,18 @@ void ReadCrane(const YAML::Node& node, const std::string& path, io::JoystickMapp
   if (!CheckKeys(node, path, {"axes", "buttons", "deadman_required"}, errors)) return;
   if (const YAML::Node axes = node["axes"]) {
     // Given axes replace the defaults: axes not listed are unbound.
-    m->slew = m->luff = m->hoist = m->jib = io::AxisBinding{};
+    const struct {
+      const char* key;
+      io::AxisBinding* b;
+    } all[] = {{"slew", &m->slew}, {"luff", &m->luff},     {"hoist", &m->hoist},
+               {"jib", &m->jib},   {"travel", &m->travel}, {"trolley", &m->trolley}};
+    for (const auto& e : all)
+      *e.b = io::AxisBinding{};
     const std::string p = Join(path, "axes");
-    if (CheckKeys(axes, p, {"slew", "luff", "hoist", "jib"}, errors)) {
-      if (axes["slew"]) ReadAxis(axes["slew"], Join(p, "slew"), &m->slew, errors);
-      if (axes["luff"]) ReadAxis(axes["luff"], Join(p, "luff"), &m->luff, errors);
-      if (axes["hoist"]) ReadAxis(axes["hoist"], Join(p, "hoist"), &m->hoist, errors);
-      if (axes["jib"]) ReadAxis(axes["jib"], Join(p, "jib"), &m->jib, errors);
+    if (CheckKeys(axes, p, {"slew", "luff", "hoist", "jib", "travel", "trolley"}, errors)) {
+      for (const auto& e : all) {
+        if (axes[e.key]) ReadAxis(axes[e.key], Join(p, e.key), e.b, errors);
+      }
     }
   }
   if (const YAML::Node buttons = node["buttons"]) {

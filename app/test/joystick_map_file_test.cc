@@ -70,6 +70,68 @@ TEST(JoystickMapFile, NoAxesKeepsTheDefaults) {
   EXPECT_EQ(r.map.cranes[0].emergency_stop.button, 3);
 }
 
+TEST(JoystickMapFile, GantryTravelAndTrolleyAxes) {
+  const JoystickMapLoad r = ParseJoystickMap(
+      "liftsim_joystick_map: 1\n"
+      "cranes:\n"
+      "  - axes:\n"
+      "      travel: {message: BJM1, axis: x, gain: 1, source_address: 0x33}\n"
+      "      trolley: {message: BJM1, axis: y, gain: -1, deadband: 0.05, curve: expo, "
+      "factor: 0.3}\n"
+      "      hoist: {message: BJM2, axis: y, gain: -1}\n",
+      "m.yaml", "");
+  ASSERT_TRUE(r.ok()) << AllErrors(r);
+  const io::JoystickMapping& m = r.map.cranes[0];
+  EXPECT_EQ(m.travel.pgn, io::kPgnBjm1);
+  EXPECT_EQ(m.travel.axis, io::JoystickAxis::kX);
+  EXPECT_EQ(m.travel.gain, 1.0);
+  EXPECT_EQ(m.travel.source_address, 0x33);
+  EXPECT_EQ(m.trolley.axis, io::JoystickAxis::kY);
+  EXPECT_EQ(m.trolley.gain, -1.0);
+  EXPECT_EQ(m.trolley.deadband, 0.05);
+  EXPECT_EQ(m.trolley.curve.kind, io::ResponseCurveKind::kExpo);
+  EXPECT_EQ(m.hoist.pgn, io::kPgnBjm2);
+  // Axes not listed are unbound, as for a boom crane's map.
+  EXPECT_FALSE(io::IsBound(m.slew));
+  EXPECT_FALSE(io::IsBound(m.luff));
+  EXPECT_FALSE(io::IsBound(m.jib));
+  // Without axes, travel and trolley stay unbound (the boom crane's default).
+  const JoystickMapLoad d = ParseJoystickMap(
+      "liftsim_joystick_map: 1\ncranes:\n  - deadman_required: false\n", "m.yaml", "");
+  ASSERT_TRUE(d.ok()) << AllErrors(d);
+  EXPECT_FALSE(io::IsBound(d.map.cranes[0].travel));
+  EXPECT_FALSE(io::IsBound(d.map.cranes[0].trolley));
+  EXPECT_EQ(d.map.cranes[0].slew.pgn, io::kPgnBjm1);
+}
+
+TEST(JoystickMapFile, TravelAndTrolleyErrors) {
+  JoystickMapLoad r = ParseJoystickMap(
+      "liftsim_joystick_map: 1\n"
+      "cranes:\n"
+      "  - axes:\n"
+      "      travel: {message: BJM1, axis: theta}\n"
+      "      trolly: {message: BJM1, axis: y}\n",
+      "bad.yaml", "");
+  ASSERT_FALSE(r.ok());
+  const std::string all = AllErrors(r);
+  EXPECT_NE(all.find("bad.yaml:5:7: cranes[0].axes.trolly: unknown key (expected one of slew, "
+                     "luff, hoist, jib, travel, trolley)"),
+            std::string::npos)
+      << all;
+  r = ParseJoystickMap(
+      "liftsim_joystick_map: 1\ncranes:\n  - axes: {travel: {message: BJM1, axis: theta}}\n",
+      "m.yaml", "");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.errors[0], "m.yaml:3:5: cranes[0]: travel: a BJM has no theta axis (EJM1 has)");
+  r = ParseJoystickMap(
+      "liftsim_joystick_map: 1\ndbc: vendor_console.dbc\ncranes:\n"
+      "  - axes: {trolley: {dbc: VendorConsole, signal: Nope, full: 1}}\n",
+      "m.yaml", LIFTSIM_JOYSTICK_CONFIG_DIR);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.errors[0],
+            "m.yaml:4:5: cranes[0]: trolley: DBC message 'VendorConsole' has no signal 'Nope'");
+}
+
 TEST(JoystickMapFile, ErrorsNameFileLineAndColumn) {
   const std::string text =
       "liftsim_joystick_map: 1\n"                                         // 1
