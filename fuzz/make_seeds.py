@@ -153,9 +153,11 @@ def main():
           feedback([3.14159265, 1e9, -1e9, float("inf"), -1.0, -float("inf"), 1e300, 1e12, -1.0, 70.0],
                    index=255, time_ns=2**62, sa=253, prio=7))
 
-    # scenario_loader: the default scenario, a minimal one and broken ones (written here).
-    with open(os.path.join(REPO, "scenarios", "osv_lift_in_air.yaml"), "rb") as f:
-        write("scenario_loader", "osv_lift_in_air.yaml", f.read())
+    # scenario_loader: the default scenario, the gantry crane's, a minimal one and broken ones
+    # (written here).
+    for name in ("osv_lift_in_air.yaml", "shipyard_gantry_lift.yaml"):
+        with open(os.path.join(REPO, "scenarios", name), "rb") as f:
+            write("scenario_loader", name, f.read())
     write("scenario_loader", "not_a_map.yaml", "- liftsim_scenario: 1\n- [1, 2\n")
     write("scenario_loader", "wrong_version.yaml", "liftsim_scenario: 7\nname: x\n")
     write("scenario_loader", "anchors.yaml",

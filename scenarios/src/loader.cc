@@ -22,6 +22,8 @@
 
 #include "liftsim/rt_core/box_hull.h"
 #include "liftsim/rt_core/capacity.h"
+#include "liftsim/rt_core/crane_kinematics.h"
+#include "liftsim/rt_core/crane_structure.h"
 #include "liftsim/rt_core/hanging_statics.h"
 #include "liftsim/rt_core/model.h"
 #include "liftsim/rt_core/model_contacts.h"
@@ -58,6 +60,7 @@ constexpr double kMaxSlewDeg = 360.0;    // |slew| and |yaw| limits
 constexpr double kMaxLuffDeg = 90.0;     // |luff| limit
 constexpr double kMaxJibDeg = 180.0;     // |jib| limit (relative to the boom line)
 constexpr double kMaxPartMass_kg = 5e7;  // crane structure parts (house, boom, ...)
+constexpr double kMaxRail_m = 1e4;       // |travel| and |trolley| positions of a gantry crane
 constexpr double kDefaultDampingRatio = 0.05;
 constexpr double kDefaultWireDampingFactor = 0.02;  // ca_Ns = 0.02 s * ea_N
 constexpr int kMaxFalls = 16;
@@ -321,6 +324,43 @@ struct AngleDrive {
 const std::vector<std::string> kAngleDriveKeys = {"initial_deg", "min_deg", "max_deg",
                                                   "max_speed_degps", "max_accel_degps2"};
 
+// A gantry crane's linear drive (travel, trolley): always limited.
+struct LinearDrive {
+  DriveLimits limits;  // SI: m, m/s, m/s^2
+  double initial_m = 0.0;
+  Loc min_loc;
+  Loc max_loc;
+};
+
+// The keys of a linear drive's mapping (travel, trolley).
+const std::vector<std::string> kLinearDriveKeys = {"initial_m", "min_m", "max_m", "max_speed_mps",
+                                                   "max_accel_mps2"};
+
+// The keys only a boom crane has, and only a gantry crane has, with what they are.
+struct KindKey {
+  const char* key;
+  const char* what;
+};
+const KindKey kBoomOnlyKeys[] = {
+    {"boom_foot_m", "has no boom: its hoist rope leaves the trolley (gantry.hoist_point_m)"},
+    {"boom_length_m", "has no boom: its hoist rope leaves the trolley (gantry.hoist_point_m)"},
+    {"slew",
+     "does not slew: its drives are travel (along the rails) and trolley (across the "
+     "girder)"},
+    {"luff",
+     "does not luff: its drives are travel (along the rails) and trolley (across the "
+     "girder)"},
+    {"jib", "has no knuckle jib"},
+    {"structure",
+     "gives its masses in gantry (girder, legs, trolley); structure is a boom "
+     "crane's house, counterweight, boom and jib"},
+};
+const KindKey kGantryOnlyKeys[] = {
+    {"gantry", "the portal's and the trolley's geometry and masses"},
+    {"travel", "the portal's drive along its rails"},
+    {"trolley", "the trolley's drive across the girder"},
+};
+
 struct Hoist {
   rigging::WinchModel winch;
   int falls = 1;
@@ -395,6 +435,12 @@ class Loader {
                CraneEntry* out);
   // The optional structure masses (house, counterweight, boom, jib).
   void ReadStructure(const MapReader& crane, CraneEntry* out);
+  // A boom crane's geometry and drives: boom_foot_m, boom_length_m, slew, luff, jib, structure.
+  void ReadBoomCrane(const MapReader& crane, CraneEntry* out);
+  // A gantry crane's geometry and drives: gantry, travel, trolley.
+  void ReadGantryCrane(const MapReader& crane, CraneEntry* out);
+  std::optional<GantryGeometry> ReadGantry(const MapReader& crane);
+  std::optional<LinearDrive> ReadLinearDrive(const MapReader& crane, std::string_view key);
   std::optional<Hoist> ReadHoist(const MapReader& crane);
   std::optional<RiggingEntry> ReadRigging(const MapReader& crane);
   void ReadControl(const MapReader& crane, const std::optional<Hoist>& hoist,
@@ -899,7 +945,8 @@ LowestJibTip FindLowestJibTip(double boom_m, double jib_m, const DriveLimits& lu
 
 // structure.house, structure.counterweight: a solid box. Its size and centre are needed only when
 // it has mass.
-std::optional<crane::BoxPart> ReadBoxPart(const MapReader& structure, std::string_view key) {
+std::optional<crane::BoxPart> ReadBoxPart(const MapReader& structure, std::string_view key,
+                                          std::string_view frame = "C") {
   const auto m = structure.Map(key, Need::kOptional, {"mass_kg", "size_m", "center_m"});
   if (!m) return std::nullopt;
   const std::size_t before = m->sink()->count();
@@ -910,7 +957,8 @@ std::optional<crane::BoxPart> ReadBoxPart(const MapReader& structure, std::strin
   for (const char* needed : {"size_m", "center_m"}) {
     if (massive && !m->Has(needed)) {
       m->Missing(needed, std::string(key) + " has mass_kg " + Fmt(*mass) +
-                             " > 0: its box needs size_m [x, y, z] and center_m [x, y, z] in C");
+                             " > 0: its box needs size_m [x, y, z] and center_m [x, y, z] in " +
+                             std::string(frame));
     }
   }
   if (m->sink()->count() != before || !mass) return std::nullopt;
@@ -954,6 +1002,10 @@ std::string Tonnes(double kg) {
 
 // The mass of a crane's structure (0 for a massless crane).
 double StructureMass_kg(const CraneModel& c) {
+  if (c.kind == CraneKind::kGantry) {
+    const GantryGeometry& g = c.gantry;
+    return g.girder_mass_kg + 2.0 * g.leg_mass_kg + g.trolley.mass_kg;
+  }
   const CraneStructure& s = c.structure;
   return s.house.mass_kg + s.counterweight.mass_kg + s.boom_mass_kg +
          (c.has_jib ? s.jib_mass_kg : 0.0);
@@ -1287,26 +1339,8 @@ void Loader::ReadControl(const MapReader& crane, const std::optional<Hoist>& hoi
   *control = std::move(c);
 }
 
-CraneEntry Loader::ReadCrane(const YAML::Node& node, const std::string& path,
-                             const YAML::Mark& where) {
-  CraneEntry out;
-  out.path = path;
-  const std::size_t before = sink_->count();
-  const MapReader m(sink_, node, path, where,
-                    {"id", "vessel", "base", "boom_foot_m", "boom_length_m", "slew", "luff", "jib",
-                     "structure", "hoist", "wire", "rigging", "control", "payload"});
-  if (!m.valid()) return out;
-  CraneModel& c = out.crane;
-  if (const auto id = ReadId(m, "crane")) out.id = c.id = *id;
-  out.vessel = ReadRef(m, "vessel");
-  out.payload = ReadRef(m, "payload");
-
-  if (const auto base = m.Map("base", Need::kRequired, {"position_m", "yaw_deg"})) {
-    if (const auto p = Vector3(*base, "position_m", Need::kRequired)) c.X_VC.p_AB = *p;
-    const auto yaw = NumberIn(*base, "yaw_deg", Need::kOptional, Closed(-kMaxSlewDeg, kMaxSlewDeg));
-    c.X_VC.q_AB = Quat(Eigen::AngleAxisd(yaw.value_or(0.0) * kRadPerDeg, Vec3::UnitZ()));
-    out.base_loc = LocOf(*base, "position_m");
-  }
+void Loader::ReadBoomCrane(const MapReader& m, CraneEntry* out) {
+  CraneModel& c = out->crane;
   const auto foot = Vector3(m, "boom_foot_m", Need::kRequired);
   if (foot) c.p_CF = *foot;
   const auto boom = NumberIn(m, "boom_length_m", Need::kRequired, kPositive);
@@ -1314,12 +1348,12 @@ CraneEntry Loader::ReadCrane(const YAML::Node& node, const std::string& path,
 
   if (const auto slew = ReadAngleDrive(m, "slew", false, kMaxSlewDeg)) {
     c.slew = slew->limits;
-    out.initial.slew_rad = slew->initial_rad;
+    out->initial.slew_rad = slew->initial_rad;
   }
   const auto luff = ReadAngleDrive(m, "luff", true, kMaxLuffDeg);
   if (luff) {
     c.luff = luff->limits;
-    out.initial.luff_rad = luff->initial_rad;
+    out->initial.luff_rad = luff->initial_rad;
     if (foot && boom) {
       // The boom tip must stay above the crane base plane over the whole luff range.
       const double tip_z = foot->z() + *boom * std::sin(luff->limits.min);
@@ -1334,8 +1368,154 @@ CraneEntry Loader::ReadCrane(const YAML::Node& node, const std::string& path,
       }
     }
   }
-  ReadJib(m, foot, boom, luff, &out);
-  ReadStructure(m, &out);
+  ReadJib(m, foot, boom, luff, out);
+  ReadStructure(m, out);
+}
+
+std::optional<LinearDrive> Loader::ReadLinearDrive(const MapReader& crane, std::string_view key) {
+  const auto m = crane.Map(key, Need::kRequired, kLinearDriveKeys);
+  if (!m) return std::nullopt;
+  const std::size_t before = sink_->count();
+  const Range positions = Closed(-kMaxRail_m, kMaxRail_m);
+  const auto initial = NumberIn(*m, "initial_m", Need::kRequired, positions);
+  const auto lo = NumberIn(*m, "min_m", Need::kRequired, positions);
+  const auto hi = NumberIn(*m, "max_m", Need::kRequired, positions);
+  if (lo && hi) {
+    if (!(*lo < *hi)) {
+      m->Error("max_m", "must be greater than min_m (" + Fmt(*lo) + ") (got " + Fmt(*hi) + ")");
+    } else if (initial && (*initial < *lo || *initial > *hi)) {
+      m->Error("initial_m", "must be within [min_m, max_m] = [" + Fmt(*lo) + ", " + Fmt(*hi) +
+                                "] (got " + Fmt(*initial) + ")");
+    }
+  }
+  const auto speed = NumberIn(*m, "max_speed_mps", Need::kRequired, kPositive);
+  const auto accel = NumberIn(*m, "max_accel_mps2", Need::kRequired, kPositive);
+  if (sink_->count() != before || !initial || !lo || !hi || !speed || !accel) return std::nullopt;
+  LinearDrive d;
+  d.initial_m = *initial;
+  d.limits = {*speed, *accel, *lo, *hi, true};
+  d.min_loc = LocOf(*m, "min_m");
+  d.max_loc = LocOf(*m, "max_m");
+  return d;
+}
+
+std::optional<GantryGeometry> Loader::ReadGantry(const MapReader& crane) {
+  const auto m = crane.Map("gantry", Need::kRequired,
+                           {"span_m", "height_m", "girder", "legs", "trolley", "hoist_point_m"});
+  if (!m) return std::nullopt;
+  const std::size_t before = sink_->count();
+  GantryGeometry g;
+  g.span_m = NumberIn(*m, "span_m", Need::kRequired, kPositive).value_or(0.0);
+  g.height_m = NumberIn(*m, "height_m", Need::kRequired, kPositive).value_or(0.0);
+  // The portal: a girder across the span at height_m on two legs (massless when left out).
+  if (const auto girder = ReadBeamPart(*m, "girder")) {
+    g.girder_mass_kg = girder->mass_kg;
+    g.girder_width_m = girder->width_m;
+    g.girder_depth_m = girder->depth_m;
+  }
+  if (const auto legs = m->Map("legs", Need::kOptional, {"mass_kg", "width_m"})) {
+    const auto mass = NumberIn(*legs, "mass_kg", Need::kRequired, Closed(0.0, kMaxPartMass_kg));
+    const auto width = NumberIn(*legs, "width_m", Need::kOptional, kPositive);
+    if (mass && *mass > 0.0 && !legs->Has("width_m")) {
+      legs->Missing("width_m", "legs have mass_kg " + Fmt(*mass) +
+                                   " > 0 (each): their square section needs width_m");
+    }
+    g.leg_mass_kg = mass.value_or(0.0);
+    g.leg_width_m = width.value_or(0.0);
+  }
+  if (const auto trolley = ReadBoxPart(*m, "trolley", "the trolley frame")) g.trolley = *trolley;
+  if (const auto p = Vector3(*m, "hoist_point_m", Need::kRequired)) {
+    g.p_hoist_m = *p;
+    // The hoist rope leaves the trolley above the rails (C's x-y plane), as a boom tip stays
+    // above its crane's base.
+    if (g.height_m > 0.0 && !(g.height_m + p->z() > 0.0)) {
+      m->Error("hoist_point_m",
+               "the hoist point is " + Approx(-(g.height_m + p->z())) +
+                   " m below the rails (height_m + hoist_point_m z must be > 0; the trolley "
+                   "frame is at height_m above the rails)");
+    }
+  }
+  if (sink_->count() != before) return std::nullopt;
+  return g;
+}
+
+void Loader::ReadGantryCrane(const MapReader& m, CraneEntry* out) {
+  CraneModel& c = out->crane;
+  c.kind = CraneKind::kGantry;
+  const std::optional<GantryGeometry> g = ReadGantry(m);
+  if (g) c.gantry = *g;
+  out->structure_loc = LocOf(m, "gantry");
+  if (const auto travel = ReadLinearDrive(m, "travel")) {
+    c.travel = travel->limits;
+    out->initial.travel_m = travel->initial_m;
+  }
+  const auto trolley = ReadLinearDrive(m, "trolley");
+  if (!trolley) return;
+  c.trolley = trolley->limits;
+  out->initial.trolley_m = trolley->initial_m;
+  // The trolley runs on the girder between the legs.
+  if (!g) return;
+  const double half = g->span_m / 2;
+  const auto check = [&](double v, const Loc& at, const char* key) {
+    if (std::abs(v) <= half) return;
+    sink_->Add(at.mark, at.key,
+               "the trolley runs on the girder between the legs: |" + std::string(key) +
+                   "| must be at most gantry.span_m / 2 = " + Fmt(half) + " m (got " + Fmt(v) +
+                   ")");
+  };
+  check(trolley->limits.min, trolley->min_loc, "min_m");
+  check(trolley->limits.max, trolley->max_loc, "max_m");
+}
+
+CraneEntry Loader::ReadCrane(const YAML::Node& node, const std::string& path,
+                             const YAML::Mark& where) {
+  CraneEntry out;
+  out.path = path;
+  const std::size_t before = sink_->count();
+  const MapReader m(sink_, node, path, where,
+                    {"id", "kind", "vessel", "base", "boom_foot_m", "boom_length_m", "slew", "luff",
+                     "jib", "structure", "gantry", "travel", "trolley", "hoist", "wire", "rigging",
+                     "control", "payload"});
+  if (!m.valid()) return out;
+  CraneModel& c = out.crane;
+  if (const auto id = ReadId(m, "crane")) out.id = c.id = *id;
+  out.vessel = ReadRef(m, "vessel");
+  out.payload = ReadRef(m, "payload");
+
+  if (const auto base = m.Map("base", Need::kRequired, {"position_m", "yaw_deg"})) {
+    if (const auto p = Vector3(*base, "position_m", Need::kRequired)) c.X_VC.p_AB = *p;
+    const auto yaw = NumberIn(*base, "yaw_deg", Need::kOptional, Closed(-kMaxSlewDeg, kMaxSlewDeg));
+    c.X_VC.q_AB = Quat(Eigen::AngleAxisd(yaw.value_or(0.0) * kRadPerDeg, Vec3::UnitZ()));
+    out.base_loc = LocOf(*base, "position_m");
+  }
+  // kind: boom (the default) or gantry; each kind's own keys, and none of the other's.
+  const auto kind = m.String("kind", Need::kOptional);
+  const bool gantry = kind && *kind == "gantry";
+  if (kind && *kind != "boom" && !gantry) {
+    m.Error("kind", "unsupported crane kind '" + *kind +
+                        "'; a crane is boom (a slewing, luffing boom crane, the default) or "
+                        "gantry (a goliath crane: a portal travelling on rails, a trolley across "
+                        "its girder)");
+  } else if (gantry) {
+    for (const KindKey& k : kBoomOnlyKeys) {
+      if (m.Has(k.key)) {
+        m.Error(k.key, std::string("not a key of a gantry crane (kind: gantry): a gantry crane ") +
+                           k.what + "; remove " + k.key);
+      }
+    }
+    ReadGantryCrane(m, &out);
+  } else {
+    for (const KindKey& k : kGantryOnlyKeys) {
+      if (m.Has(k.key)) {
+        m.Error(k.key, std::string(k.key) + " (" + k.what +
+                           ") is only for a gantry crane (kind: gantry); this crane is a boom "
+                           "crane (the default kind), driven by slew and luff: add kind: gantry, "
+                           "or remove " +
+                           k.key);
+      }
+    }
+    ReadBoomCrane(m, &out);
+  }
   out.hoist = ReadHoist(m);
   if (out.hoist) {
     c.rigging.winch = out.hoist->winch;
@@ -1429,19 +1609,16 @@ void Loader::CheckCraneAgainstVessel(const CraneEntry& c, const VesselEntry& v) 
   }
 }
 
-// The hoist's tip (the boom tip, or the jib tip with a knuckle jib) at the crane's initial slew,
-// luff and jib angles, in V (in W for a fixed crane).
+// The hoist's tip (the boom tip, the jib tip with a knuckle jib, or a gantry crane's trolley
+// hoist point) at the crane's initial drive positions, in V (in W for a fixed crane).
 Vec3 InitialTip_V(const CraneEntry& c) {
   const CraneModel& k = c.crane;
-  const Quat q_slew(Eigen::AngleAxisd(c.initial.slew_rad, Vec3::UnitZ()));
-  const double luff = c.initial.luff_rad;
-  Vec3 p_FT = k.boom_length_m * Vec3(std::cos(luff), 0.0, std::sin(luff));
-  if (k.has_jib) {
-    const double a = luff + c.initial.jib_rad;
-    p_FT += k.jib_length_m * Vec3(std::cos(a), 0.0, std::sin(a));
-  }
-  const Vec3 p_CT = q_slew * (k.p_CF + p_FT);
-  return k.X_VC * p_CT;  // X_VC is a yaw about z: V's vertical is C's vertical
+  return k.X_VC * HoistTipInBase(k, InitialCraneState(c.initial)).p_CT;
+}
+
+// What the hoist rope hangs from, for messages.
+std::string TipName(const CraneModel& c) {
+  return c.kind == CraneKind::kGantry ? "the trolley's hoist point" : "the boom tip";
 }
 
 // A vessel's frame at its station, level (the statics move it little).
@@ -1460,8 +1637,9 @@ void Loader::CheckCraneAgainstPayload(const CraneEntry& c, const PayloadEntry& p
   const double paid_out = c.initial.paid_out_m;
   const double hang = paid_out / falls;
   if (hang <= top_above_attachment) {
-    std::string message = "payload '" + p.id + "' would start at the boom tip: its top is " +
-                          Approx(top_above_attachment) + " m above " + what + "; pay out more ";
+    std::string message = "payload '" + p.id + "' would start at " + TipName(c.crane) +
+                          ": its top is " + Approx(top_above_attachment) + " m above " + what +
+                          "; pay out more ";
     message += falls == 1 ? "than that"
                           : "than " + std::to_string(falls) +
                                 " falls x that = " + Approx(falls * top_above_attachment) + " m";
@@ -1563,12 +1741,14 @@ void Loader::CheckJustTaut(const CraneEntry& c, const PayloadEntry& p,
                           : p.X_PL;
   const Vec3 p_W_apex = X_WL * RiggingApex_L(c.crane.rigging);
   const Loc& at = c.hoist->mapping_loc;
+  const bool gantry = c.crane.kind == CraneKind::kGantry;
   if (!(p_W_apex.z() < p_WT.z())) {
     sink_->Add(at.mark, at.key,
                "payload '" + p.id +
                    "' rests with its rigging's top at z = " + Approx(p_W_apex.z()) +
-                   " m in W, not below the boom tip (z = " + Approx(p_WT.z()) +
-                   " m): luff up or rest it lower");
+                   " m in W, not below " + TipName(c.crane) + " (z = " + Approx(p_WT.z()) +
+                   (gantry ? " m): raise the hoist point or rest it lower"
+                           : " m): luff up or rest it lower"));
     return;
   }
   const int falls = c.crane.rigging.wire.n_falls;
@@ -1578,11 +1758,11 @@ void Loader::CheckJustTaut(const CraneEntry& c, const PayloadEntry& p,
     sink_->Add(at.mark, at.key,
                "left out, the paid-out length starts just taut for resting payload '" + p.id +
                    "': " + std::to_string(falls) + " fall(s) x " +
-                   Approx((p_WT - p_W_apex).norm()) + " m from the boom tip = " + Approx(taut) +
-                   " m, outside [min_paid_out_m, max_paid_out_m] = [" + Fmt(w.min_paid_out_m) +
-                   ", " + Fmt(w.max_paid_out_m) +
-                   "]; move the payload or the boom, or change "
-                   "the hook limits");
+                   Approx((p_WT - p_W_apex).norm()) + " m from " + TipName(c.crane) + " = " +
+                   Approx(taut) + " m, outside [min_paid_out_m, max_paid_out_m] = [" +
+                   Fmt(w.min_paid_out_m) + ", " + Fmt(w.max_paid_out_m) +
+                   "]; move the payload or " + (gantry ? "the trolley" : "the boom") +
+                   ", or change the hook limits");
   }
 }
 

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "liftsim/rt_core/capacity.h"
+#include "liftsim/rt_core/crane_control/load_chart.h"
 #include "liftsim/rt_core/crane_kinematics.h"
 #include "liftsim/rt_core/step.h"
 #include "liftsim/rt_core/vessel_dynamics.h"
@@ -1926,6 +1927,349 @@ TEST(LoaderCraneStructureTest, JibTipBelowTheBaseAtTheJibsUpperLimit) {
   EXPECT_THAT(e->message, HasSubstr("the jib tip is"));
   EXPECT_THAT(e->message, HasSubstr("jib 150 deg"));
   EXPECT_EQ(r.errors.size(), 1u) << FormatErrors(r.errors);
+}
+
+// --- gantry cranes -------------------------------------------------------------------------------
+
+// A goliath crane on the quay (rails along y of W: yaw 90 deg), a 150 t block on a 4-fall hook
+// block with four slings, hanging 20 m below the hoist point.
+const std::string kGantry = R"(liftsim_scenario: 1
+name: gantry_lift
+cranes:
+  - id: goliath
+    kind: gantry
+    base: {position_m: [10, 0, 3], yaw_deg: 90}
+    gantry:
+      span_m: 60
+      height_m: 50
+      girder: {mass_kg: 400000, width_m: 6, depth_m: 8}
+      legs: {mass_kg: 150000, width_m: 4}
+      trolley: {mass_kg: 60000, size_m: [10, 8, 4], center_m: [0, 0, 2]}
+      hoist_point_m: [0, 0, -1.5]
+    travel: {initial_m: 5, min_m: -100, max_m: 100, max_speed_mps: 0.5, max_accel_mps2: 0.2}
+    trolley: {initial_m: -10, min_m: -25, max_m: 25, max_speed_mps: 0.4, max_accel_mps2: 0.15}
+    hoist: {initial_paid_out_m: 80, min_paid_out_m: 10, max_paid_out_m: 300, max_speed_mps: 0.5, max_accel_mps2: 0.25, falls: 4}
+    wire: {ea_N: 2.6e8}
+    rigging:
+      hook_mass_kg: 5000
+      slings: {length_m: 10, ea_N: 2.0e8}
+    control:
+      load_chart: {radius_m: [0, 25], capacity_kg: [200000, 200000]}
+    payload: block
+payloads:
+  - id: block
+    shape: {type: box, size_m: [12, 10, 4]}
+    mass_kg: 150000
+)";
+
+TEST(LoaderGantryTest, AGantryCraneLoadsWithItsGeometryDrivesAndInitialPose) {
+  const LoadResult r = Load(kGantry);
+  ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
+  const Model& m = r.scenario->model;
+  ASSERT_EQ(m.cranes.size(), 1u);
+  const CraneModel& c = m.cranes[0];
+  EXPECT_EQ(c.kind, CraneKind::kGantry);
+  EXPECT_EQ(c.vessel_index, -1);
+  EXPECT_FALSE(c.has_jib);
+  const GantryGeometry& g = c.gantry;
+  EXPECT_DOUBLE_EQ(g.span_m, 60.0);
+  EXPECT_DOUBLE_EQ(g.height_m, 50.0);
+  EXPECT_DOUBLE_EQ(g.girder_mass_kg, 400000.0);
+  EXPECT_DOUBLE_EQ(g.girder_width_m, 6.0);
+  EXPECT_DOUBLE_EQ(g.girder_depth_m, 8.0);
+  EXPECT_DOUBLE_EQ(g.leg_mass_kg, 150000.0);
+  EXPECT_DOUBLE_EQ(g.leg_width_m, 4.0);
+  EXPECT_DOUBLE_EQ(g.trolley.mass_kg, 60000.0);
+  EXPECT_EQ(g.trolley.size_m, Vec3(10.0, 8.0, 4.0));
+  EXPECT_EQ(g.trolley.p_center_m, Vec3(0.0, 0.0, 2.0));
+  EXPECT_EQ(g.p_hoist_m, Vec3(0.0, 0.0, -1.5));
+  EXPECT_TRUE(c.travel.limited);
+  EXPECT_DOUBLE_EQ(c.travel.min, -100.0);
+  EXPECT_DOUBLE_EQ(c.travel.max, 100.0);
+  EXPECT_DOUBLE_EQ(c.travel.max_speed, 0.5);
+  EXPECT_DOUBLE_EQ(c.travel.max_accel, 0.2);
+  EXPECT_TRUE(c.trolley.limited);
+  EXPECT_DOUBLE_EQ(c.trolley.min, -25.0);
+  EXPECT_DOUBLE_EQ(c.trolley.max, 25.0);
+  EXPECT_DOUBLE_EQ(c.trolley.max_speed, 0.4);
+  EXPECT_DOUBLE_EQ(c.trolley.max_accel, 0.15);
+  EXPECT_DOUBLE_EQ(m.initial.cranes[0].travel_m, 5.0);
+  EXPECT_DOUBLE_EQ(m.initial.cranes[0].trolley_m, -10.0);
+  EXPECT_DOUBLE_EQ(m.initial.cranes[0].slew_rad, 0.0);
+  EXPECT_DOUBLE_EQ(m.initial.cranes[0].luff_rad, 0.0);
+  EXPECT_DOUBLE_EQ(m.initial.cranes[0].paid_out_m, 80.0);
+  EXPECT_EQ(c.rigging.wire.n_falls, 4);
+  EXPECT_TRUE(c.rigging.has_hook);
+  EXPECT_EQ(c.rigging.num_slings, 4);
+  // FinalizeModel: the tree's two dofs (travel, trolley) and the 760 t structure.
+  EXPECT_EQ(c.tree.num_dofs, 2);
+  EXPECT_GE(c.hoist_site, 0);
+  EXPECT_NEAR(c.reference_inertia.mass, 400e3 + 2 * 150e3 + 60e3, 1e-6);
+  // The block hangs below the hoist point: (5, -10, 48.5) in C, the rails along y of W.
+  const State s = MakeInitialState(m);
+  EXPECT_DOUBLE_EQ(s.cranes[0].travel.position, 5.0);
+  EXPECT_DOUBLE_EQ(s.cranes[0].trolley.position, -10.0);
+  const Vec3 p_WT = c.X_VC * HoistTipInBase(c, s.cranes[0]).p_CT;
+  EXPECT_NEAR(p_WT.x(), 20.0, 1e-9);
+  EXPECT_NEAR(p_WT.y(), 5.0, 1e-9);
+  EXPECT_NEAR(p_WT.z(), 51.5, 1e-9);
+  const Vec3 p_WL = s.payloads[0].X_WL.p_AB;
+  EXPECT_NEAR(p_WL.x(), 20.0, 0.05);
+  EXPECT_NEAR(p_WL.y(), 5.0, 0.05);
+  EXPECT_LT(p_WL.z(), 51.5 - 20.0);
+  EXPECT_GT(p_WL.z() - 2.0, 0.0);  // the block's bottom above the water
+  // The load chart's radius is the trolley's outreach from the rails' centre line.
+  EXPECT_NEAR(crane_control::HookRadius(c, s.cranes[0]), 10.0, 1e-9);
+}
+
+TEST(LoaderGantryTest, TheLoadedGantryHoldsItsLoadAndTravels) {
+  const LoadResult r = Load(kGantry);
+  ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
+  const Model& m = r.scenario->model;
+  State s = MakeInitialState(m);
+  const Vec3 p0 = s.payloads[0].X_WL.p_AB;
+  Workspace ws = MakeWorkspace(m);
+  Outputs out;
+  Inputs in;
+  for (int i = 0; i < 1000; ++i)
+    Step(m, in, &s, &out, &ws);
+  EXPECT_LT((s.payloads[0].X_WL.p_AB - p0).norm(), 0.05);
+  // The hook carries the block and the hook block: (150 t + 5 t) g in the falls.
+  EXPECT_NEAR(out.cranes[0].hook_load_N, 155e3 * m.gravity_mps2, 0.02 * 155e3 * m.gravity_mps2);
+  // Full travel command: 0.2 m/s^2 for 2 s.
+  in.cranes[0].travel = 1.0;
+  for (int i = 0; i < 2000; ++i)
+    Step(m, in, &s, &out, &ws);
+  EXPECT_NEAR(out.cranes[0].travel_rate_mps, 0.4, 1e-6);
+  EXPECT_NEAR(out.cranes[0].travel_m, 5.0 + 0.4, 1e-3);
+  EXPECT_EQ(out.cranes[0].trolley_rate_mps, 0.0);
+}
+
+TEST(LoaderGantryTest, AGantryOnAVesselIsCheckedAgainstItsDeckAndMass) {
+  // A 16 m span gantry across the barge's deck (z = 3 in V): the hoist point at 3 + 20 - 1 =
+  // 22 m; on 16 m of wire the 4 m box's bottom is at 2 m, below the deck.
+  const std::string text =
+      Replace(Replace(kValid, R"(    boom_foot_m: [1, 0, 2]
+    boom_length_m: 20
+    slew: {initial_deg: -90, max_speed_degps: 5, max_accel_degps2: 4}
+    luff: {initial_deg: 45, min_deg: 10, max_deg: 80, max_speed_degps: 2, max_accel_degps2: 1}
+)",
+                      R"(    kind: gantry
+    gantry: {span_m: 16, height_m: 20, hoist_point_m: [0, 0, -1]}
+    travel: {initial_m: 25, min_m: 0, max_m: 50, max_speed_mps: 0.3, max_accel_mps2: 0.1}
+    trolley: {initial_m: 0, min_m: -7, max_m: 7, max_speed_mps: 0.3, max_accel_mps2: 0.1}
+)"),
+              "base: {position_m: [-30, -5, 3]}", "base: {position_m: [-30, 0, 3]}");
+  EXPECT_TRUE(Load(text).ok()) << FormatErrors(Load(text).errors);
+  LoadResult r = Load(Replace(text, "initial_paid_out_m: 10", "initial_paid_out_m: 16"));
+  const ScenarioError* e = Find(r, "cranes[0].hoist.initial_paid_out_m");
+  ASSERT_NE(e, nullptr);
+  EXPECT_THAT(e->message, HasSubstr("inside the hull of vessel 'barge'"));
+  EXPECT_THAT(e->message, HasSubstr("bottom at z = 2 m"));
+  EXPECT_EQ(r.errors.size(), 1u) << FormatErrors(r.errors);
+  // The gantry's masses count against the vessel's (reported at gantry).
+  const std::string heavy = Replace(text, "span_m: 16,",
+                                    "span_m: 16, girder: {mass_kg: 1.0e7, "
+                                    "width_m: 2, depth_m: 2},");
+  r = Load(heavy);
+  e = Find(r, "cranes[0].gantry");
+  ASSERT_NE(e, nullptr);
+  EXPECT_EQ(e->line, LineOf(heavy, "    gantry:"));
+  EXPECT_THAT(e->message, HasSubstr("weigh 10000 t in all (their structure masses), not less "
+                                    "than the vessel's own 8200 t"));
+  EXPECT_EQ(r.errors.size(), 1u) << FormatErrors(r.errors);
+}
+
+TEST(LoaderGantryTest, InitialStateChecksUseTheTrolleysHoistPoint) {
+  // A single wire to the block's bottom on too little rope (3 m on 4 falls, its top 4 m above the
+  // attachment): the block would start at the hoist point.
+  std::string text = Replace(kGantry, "initial_paid_out_m: 80", "initial_paid_out_m: 12");
+  text = Replace(
+      text, "    rigging:\n      hook_mass_kg: 5000\n      slings: {length_m: 10, ea_N: 2.0e8}\n",
+      "");
+  text =
+      Replace(text, "    mass_kg: 150000\n", "    mass_kg: 150000\n    attachment_m: [0, 0, -2]\n");
+  LoadResult r = Load(text);
+  const ScenarioError* e = Find(r, "cranes[0].hoist.initial_paid_out_m");
+  ASSERT_NE(e, nullptr);
+  EXPECT_THAT(e->message, HasSubstr("payload 'block' would start at the trolley's hoist point: its "
+                                    "top is 4 m above the wire attachment; pay out more than 4 "
+                                    "falls x that = 16 m"));
+  EXPECT_EQ(r.errors.size(), 1u) << FormatErrors(r.errors);
+  // Resting on the world above the hoist point, the rope left "just taut".
+  text = Replace(kGantry, "initial_paid_out_m: 80, ", "");
+  text = Replace(text, "    mass_kg: 150000\n",
+                 "    mass_kg: 150000\n    initial: {on: world, position_m: [20, 5, 60]}\n");
+  r = Load(text);
+  e = Find(r, "cranes[0].hoist.initial_paid_out_m");
+  ASSERT_NE(e, nullptr);
+  EXPECT_THAT(e->message, HasSubstr("not below the trolley's hoist point (z = 51.5 m): raise the "
+                                    "hoist point or rest it lower"));
+  EXPECT_EQ(r.errors.size(), 1u) << FormatErrors(r.errors);
+  // Resting under it, too far down for the hook limits.
+  text = Replace(text, "position_m: [20, 5, 60]", "position_m: [20, 5, -60]");
+  r = Load(text);
+  e = Find(r, "cranes[0].hoist.initial_paid_out_m");
+  ASSERT_NE(e, nullptr);
+  EXPECT_THAT(e->message, HasSubstr("m from the trolley's hoist point = "));
+  EXPECT_THAT(e->message, HasSubstr("move the payload or the trolley"));
+}
+
+TEST(LoaderGantryTest, GantryErrorsNameTheKeyAndLine) {
+  struct Case {
+    std::string from;  // replaced in kGantry
+    std::string to;
+    const char* key;
+    const char* line_text;  // the error is on the line holding this (in the edited text)
+    const char* message;
+  };
+  const std::string travel =
+      "    travel: {initial_m: 5, min_m: -100, max_m: 100, max_speed_mps: 0.5, max_accel_mps2: "
+      "0.2}\n";
+  const std::string trolley =
+      "    trolley: {initial_m: -10, min_m: -25, max_m: 25, max_speed_mps: 0.4, max_accel_mps2: "
+      "0.15}\n";
+  const Case cases[] = {
+      // Boom crane keys on a gantry crane.
+      {"    gantry:\n", "    boom_length_m: 30\n    gantry:\n", "cranes[0].boom_length_m",
+       "boom_length_m: 30",
+       "not a key of a gantry crane (kind: gantry): a gantry crane has no boom"},
+      {"    gantry:\n", "    boom_foot_m: [1, 0, 2]\n    gantry:\n", "cranes[0].boom_foot_m",
+       "boom_foot_m:", "a gantry crane has no boom: its hoist rope leaves the trolley"},
+      {"    gantry:\n",
+       "    slew: {initial_deg: 0, max_speed_degps: 1, max_accel_degps2: 1}\n    gantry:\n",
+       "cranes[0].slew", "    slew:",
+       "a gantry crane does not slew: its drives are travel (along the rails) and trolley"},
+      {"    gantry:\n",
+       "    luff: {initial_deg: 45, min_deg: 10, max_deg: 80, max_speed_degps: 1, "
+       "max_accel_degps2: 1}\n    gantry:\n",
+       "cranes[0].luff", "    luff:", "a gantry crane does not luff: its drives are travel"},
+      {"    gantry:\n",
+       "    jib: {length_m: 8, initial_deg: 0, min_deg: -45, max_deg: 10, max_speed_degps: 2, "
+       "max_accel_degps2: 1}\n    gantry:\n",
+       "cranes[0].jib", "    jib:", "a gantry crane has no knuckle jib; remove jib"},
+      {"    gantry:\n", "    structure: {boom: {mass_kg: 0}}\n    gantry:\n", "cranes[0].structure",
+       "    structure:", "a gantry crane gives its masses in gantry (girder, legs, trolley)"},
+      // The kind.
+      {"kind: gantry", "kind: portal", "cranes[0].kind", "kind: portal",
+       "unsupported crane kind 'portal'; a crane is boom"},
+      // Missing blocks.
+      {"      hoist_point_m: [0, 0, -1.5]\n", "", "cranes[0].gantry.hoist_point_m", "span_m: 60",
+       "missing required key 'hoist_point_m'"},
+      {travel, "", "cranes[0].travel", "  - id: goliath", "missing required key 'travel'"},
+      {"    gantry:\n      span_m: 60\n", "    gantry:\n", "cranes[0].gantry.span_m",
+       "height_m: 50", "missing required key 'span_m'"},
+      // Linear drives.
+      {"initial_m: 5,", "initial_m: 150,", "cranes[0].travel.initial_m",
+       "    travel:", "must be within [min_m, max_m] = [-100, 100] (got 150)"},
+      {"min_m: -100, max_m: 100", "min_m: 100, max_m: 100", "cranes[0].travel.max_m",
+       "    travel:", "must be greater than min_m (100) (got 100)"},
+      {"max_speed_mps: 0.4", "max_speed_mps: 0", "cranes[0].trolley.max_speed_mps",
+       "trolley: {initial_m", "must be > 0 (got 0)"},
+      {trolley,
+       "    trolley: {initial_m: -10, max_m: 25, max_speed_mps: 0.4, max_accel_mps2: 0.15}\n",
+       "cranes[0].trolley.min_m", "trolley: {initial_m", "missing required key 'min_m'"},
+      {"max_accel_mps2: 0.15", "max_accel_mps: 0.15", "cranes[0].trolley.max_accel_mps",
+       "trolley: {initial_m", "did you mean 'max_accel_mps2'?"},
+      // The trolley within the span.
+      {"min_m: -25, max_m: 25", "min_m: -35, max_m: 25", "cranes[0].trolley.min_m",
+       "trolley: {initial_m",
+       "the trolley runs on the girder between the legs: |min_m| must be at most "
+       "gantry.span_m / 2 = 30 m (got -35)"},
+      {"min_m: -25, max_m: 25", "min_m: -25, max_m: 30.5", "cranes[0].trolley.max_m",
+       "trolley: {initial_m", "|max_m| must be at most gantry.span_m / 2 = 30 m (got 30.5)"},
+      // The gantry's parts.
+      {"span_m: 60", "span_m: -60", "cranes[0].gantry.span_m", "span_m: -60",
+       "must be > 0 (got -60)"},
+      {"hoist_point_m: [0, 0, -1.5]", "hoist_point_m: [0, 0, -52]",
+       "cranes[0].gantry.hoist_point_m", "hoist_point_m:",
+       "the hoist point is 2 m below the rails (height_m + hoist_point_m z must be "
+       "> 0"},
+      {"girder: {mass_kg: 400000, width_m: 6, depth_m: 8}", "girder: {mass_kg: 400000, width_m: 6}",
+       "cranes[0].gantry.girder.depth_m", "girder:",
+       "missing required key 'depth_m' (girder has mass_kg 4e+05 > 0: its section needs width_m "
+       "and depth_m)"},
+      {"legs: {mass_kg: 150000, width_m: 4}", "legs: {mass_kg: 150000}",
+       "cranes[0].gantry.legs.width_m", "legs:",
+       "missing required key 'width_m' (legs have "
+       "mass_kg 150000 > 0 (each)"},
+      {"legs: {mass_kg: 150000, width_m: 4}", "legs: {mass_kg: -1, width_m: 4}",
+       "cranes[0].gantry.legs.mass_kg", "legs:", "must be in [0, "},
+      {"trolley: {mass_kg: 60000, size_m: [10, 8, 4], center_m: [0, 0, 2]}",
+       "trolley: {mass_kg: 60000, center_m: [0, 0, 2]}", "cranes[0].gantry.trolley.size_m",
+       "      trolley:",
+       "its box needs size_m [x, y, z] and center_m [x, y, z] in the trolley "
+       "frame"},
+      {"girder: {", "griders: {", "cranes[0].gantry.griders", "griders:", "unknown key 'griders'"},
+  };
+  for (const Case& c : cases) {
+    const std::string text = Replace(kGantry, c.from, c.to);
+    const LoadResult r = Load(text);
+    EXPECT_FALSE(r.ok()) << c.key;
+    const ScenarioError* e = Find(r, c.key);
+    if (e == nullptr) continue;
+    EXPECT_EQ(e->file, "test.yaml");
+    EXPECT_EQ(e->line, LineOf(text, c.line_text)) << c.key;
+    EXPECT_THAT(e->message, HasSubstr(c.message)) << c.key;
+    // One error, except for a misspelt required key (unknown, and missing).
+    const std::size_t n = std::string(c.message).find("did you mean") != std::string::npos ? 2 : 1;
+    EXPECT_EQ(r.errors.size(), n) << c.key << "\n" << FormatErrors(r.errors);
+  }
+}
+
+TEST(LoaderGantryTest, ABoomCraneHasNoGantryKeys) {
+  const struct {
+    const char* line;
+    const char* key;
+    const char* message;
+  } cases[] = {
+      {"    gantry: {span_m: 60, height_m: 50, hoist_point_m: [0, 0, -1]}\n", "cranes[0].gantry",
+       "gantry (the portal's and the trolley's geometry and masses) is only for a gantry crane "
+       "(kind: gantry); this crane is a boom crane (the default kind), driven by slew and luff: "
+       "add kind: gantry, or remove gantry"},
+      {"    travel: {initial_m: 0, min_m: -1, max_m: 1, max_speed_mps: 1, max_accel_mps2: 1}\n",
+       "cranes[0].travel",
+       "travel (the portal's drive along its rails) is only for a gantry crane"},
+      {"    trolley: {initial_m: 0, min_m: -1, max_m: 1, max_speed_mps: 1, max_accel_mps2: 1}\n",
+       "cranes[0].trolley",
+       "trolley (the trolley's drive across the girder) is only for a gantry "
+       "crane"},
+  };
+  for (const auto& c : cases) {
+    const std::string text = Replace(kValid, "    hoist: {", std::string(c.line) + "    hoist: {");
+    const LoadResult r = Load(text);
+    const ScenarioError* e = Find(r, c.key);
+    if (e == nullptr) continue;
+    EXPECT_EQ(e->line, LineOf(text, c.line)) << c.key;
+    EXPECT_THAT(e->message, HasSubstr(c.message)) << c.key;
+    EXPECT_EQ(r.errors.size(), 1u) << c.key << "\n" << FormatErrors(r.errors);
+  }
+  // kind: boom is the default, said out loud.
+  const LoadResult r =
+      Load(Replace(kValid, "    vessel: barge\n", "    kind: boom\n    vessel: barge\n"));
+  ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
+  EXPECT_EQ(r.scenario->model.cranes[0].kind, CraneKind::kBoom);
+  EXPECT_EQ(Load(kValid).scenario->model.cranes[0].kind, CraneKind::kBoom);
+}
+
+TEST(LoaderGantryTest, TheShippedShipyardLiftLoads) {
+  const LoadResult r = LoadScenarioFile(ScenarioPath("shipyard_gantry_lift.yaml"));
+  ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
+  const Model& m = r.scenario->model;
+  EXPECT_EQ(m.name, "shipyard_gantry_lift");
+  EXPECT_TRUE(m.vessels.empty());
+  ASSERT_EQ(m.cranes.size(), 1u);
+  const CraneModel& c = m.cranes[0];
+  EXPECT_EQ(c.kind, CraneKind::kGantry);
+  EXPECT_EQ(c.vessel_index, -1);
+  EXPECT_DOUBLE_EQ(c.gantry.span_m, 60.0);
+  EXPECT_DOUBLE_EQ(c.gantry.height_m, 50.0);
+  EXPECT_GE(c.rigging.wire.n_falls, 4);
+  EXPECT_TRUE(c.rigging.has_hook);
+  EXPECT_EQ(c.rigging.num_slings, 4);
+  ASSERT_EQ(m.payloads.size(), 1u);
+  EXPECT_DOUBLE_EQ(m.payloads[0].mass_kg, 150000.0);
+  EXPECT_NEAR(c.reference_inertia.mass, 400e3 + 2 * 150e3 + 60e3, 1e-6);
 }
 
 }  // namespace

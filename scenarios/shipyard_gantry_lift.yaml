@@ -1,0 +1,81 @@
+# A heavy lift in a shipyard: a goliath (gantry) crane on the quay holds a 150 t steel block (a
+# ship's hull section) on a four-fall hook block and four slings, just lifted clear of the quay:
+# ready to travel it along the rails, trolley it across the span, lower or hoist it (pendulum
+# motion of the block under the portal's and the trolley's accelerations).
+# No vessel and no sea state: calm water, the crane fixed to the world. Format: docs/scenarios.md.
+#
+# The quay itself is not modelled (rt_core has no ground shape for the world, only the seabed
+# plane under water), so the block starts hanging, not resting on it: it must not be lowered
+# below the quay's level (z = 3 m), which the hook's lower limit keeps it above.
+liftsim_scenario: 1
+name: shipyard_gantry_lift
+description: >-
+  Shipyard goliath crane, 60 m span, 50 m under the trolley (400 t girder, two 150 t legs, 60 t
+  trolley), fixed on its rails on the quay; a 150 t, 12 m x 10 m x 4 m steel block hangs on four
+  14 m slings from a 6 t hook block on four falls, 2.8 m above the quay.
+
+simulation:
+  dt_s: 0.001
+  gravity_mps2: 9.80665
+
+environment:
+  water_density_kgpm3: 1025  # calm water: no waves, no current
+
+cranes:
+  - id: goliath
+    kind: gantry
+    # The rail frame C: x along the rails, z up, origin at rail level mid-span; the rails on the
+    # quay, 3 m above the still water level. With no vessel the crane is fixed to the world.
+    base: {position_m: [0.0, 0.0, 3.0], yaw_deg: 0.0}
+    gantry:
+      span_m: 60       # between the legs' centre lines
+      height_m: 50     # rail level to the trolley's frame, on the girder's centre line
+      girder: {mass_kg: 400000, width_m: 6.0, depth_m: 8.0}  # box girder across the span
+      legs: {mass_kg: 150000, width_m: 4.0}                  # each of the two legs
+      trolley: {mass_kg: 60000, size_m: [10.0, 8.0, 4.0], center_m: [0.0, 0.0, 2.0]}
+      # The hoist rope leaves the trolley's sheave block 1.5 m below its frame: the hoist point
+      # is 3 + 50 - 1.5 = 51.5 m above the water at travel 0, trolley 0.
+      hoist_point_m: [0.0, 0.0, -1.5]
+    # 200 m of rails (end stops at +-100 m); a goliath's portal travels at up to 30 m/min.
+    travel: {initial_m: 0.0, min_m: -100.0, max_m: 100.0, max_speed_mps: 0.5, max_accel_mps2: 0.2}
+    # The trolley stays 5 m inside the legs (abs(min_m), abs(max_m) <= span_m / 2 = 30 m).
+    trolley: {initial_m: 0.0, min_m: -25.0, max_m: 25.0, max_speed_mps: 0.5, max_accel_mps2: 0.2}
+    # Four falls: the hook moves at a quarter of the line speed (0.1 m/s, 6 m/min, at full
+    # speed). 120 m paid out: the hook hangs 30 m below the hoist point, at z = 21.5 m; the
+    # slings stand 11.6 m, the block's top at z = 9.9 m, its bottom 2.9 m above the quay (2.8 m
+    # with the rope's and the slings' stretch under the load).
+    # Hook limits: up to 3 m under the trolley (12 m), down to the block's bottom about 0.5 m
+    # above the quay (129 m).
+    hoist:
+      initial_paid_out_m: 120
+      min_paid_out_m: 12
+      max_paid_out_m: 129
+      max_speed_mps: 0.4
+      max_accel_mps2: 0.2
+      falls: 4
+      power_kW: 250            # full line speed up to a line pull of 625 kN
+      brake_capacity_N: 6.1e5  # 1.25 x the line pull at the chart's 200 t (490 kN a fall)
+      efficiency: 0.96
+    # 64 mm rope (EA of one fall, as the OSV crane's), 17 kg/m; 40 m of it between the drum on
+    # the girder and the trolley's sheaves, and in the dead end.
+    wire: {ea_N: 2.6e8, mass_kgpm: 17, fixed_length_m: 40}
+    # Four 14 m slings to the block's top corners (the default padeyes, 7.8 m from its centre):
+    # 56 deg above horizontal. 48 mm wire-rope slings: EA = 0.6 d^2 x 100 GPa = 1.4e8 N.
+    rigging:
+      hook_mass_kg: 6000
+      slings: {length_m: 14.0, ea_N: 1.4e8}
+    # 200 t SWL anywhere across the span (the chart's radius is the trolley's outreach from the
+    # rails' centre line).
+    control:
+      load_chart:
+        radius_m: [0, 30]
+        capacity_kg: [200000, 200000]
+    payload: block
+
+payloads:
+  - id: block
+    shape: {type: box, size_m: [12.0, 10.0, 4.0]}
+    mass_kg: 150000
+
+# Contacts on (the default): the block has nothing to touch (no vessel, no seabed in infinite
+# water depth).
