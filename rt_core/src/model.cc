@@ -66,6 +66,33 @@ void ComputeStaticTensions(Model* model) {
   }
 }
 
+// A gantry whose trolley runs on another gantry's portal: that crane comes first and owns the
+// portal (same rails and vessel, the same initial travel, the girder and legs counted once).
+void CheckSharedPortal(const Model& model, int i, std::ostringstream& err) {
+  const CraneModel& c = model.cranes[i];
+  const int k = c.portal_crane;
+  const auto fail = [&](const std::string& why) {
+    err << "crane " << c.id << ": portal_crane " << k << ": " << why << "; ";
+  };
+  if (c.kind != CraneKind::kGantry) return fail("only a gantry crane runs on a portal");
+  if (k >= i) return fail("the portal's owner must come before this crane");
+  const CraneModel& owner = model.cranes[k];
+  if (owner.kind != CraneKind::kGantry || owner.portal_crane >= 0) {
+    return fail("the owner must be a gantry crane with its own portal");
+  }
+  if (owner.vessel_index != c.vessel_index || !owner.X_VC.p_AB.isApprox(c.X_VC.p_AB, 0.0) ||
+      !owner.X_VC.q_AB.isApprox(c.X_VC.q_AB, 0.0) || owner.gantry.span_m != c.gantry.span_m) {
+    return fail("the two trolleys' rails (vessel, X_VC, span) must be the same");
+  }
+  if (c.gantry.girder_mass_kg != 0.0 || c.gantry.leg_mass_kg != 0.0) {
+    return fail("the portal's girder and legs are the owner's: this crane's must be massless");
+  }
+  if (i < static_cast<int>(model.initial.cranes.size()) &&
+      model.initial.cranes[i].travel_m != model.initial.cranes[k].travel_m) {
+    return fail("the initial travel must be the owner's");
+  }
+}
+
 // The vessel's mass properties describe it with its cranes in their initial configuration; the
 // cranes' bodies move with their own dynamics, so the hull keeps the rest:
 //   M_hull = M_RB - sum_k I_C,k(q_0),   M_hull + A must stay positive definite.
@@ -184,6 +211,8 @@ std::string FinalizeModel(Model* model) {
     if (c.kind == CraneKind::kGantry && c.has_jib) {
       err << "crane " << c.id << ": a gantry crane has no jib; ";
     }
+    if (c.portal_crane >= 0)
+      CheckSharedPortal(*model, static_cast<int>(&c - model->cranes.data()), err);
     const rigging::WinchModel& w = c.rigging.winch;
     c.hoist = {w.max_line_speed_mps, w.max_accel_mps2, w.min_paid_out_m, w.max_paid_out_m, true};
     const double payload_mass =

@@ -69,6 +69,12 @@ void ApplyInputs(const Model& model, const Inputs& inputs, State* state, Workspa
     qdd.resize(crane.tree.num_dofs);
     for (int dof = 0; dof < crane.tree.num_dofs; ++dof) {
       DriveState& d = CraneDrive(crane, &cs, dof);
+      if (dof == kTravelDof && crane.portal_crane >= 0) {
+        // A second trolley rides its owner's portal (updated first: a lower index).
+        d = state->cranes[crane.portal_crane].travel;
+        qdd[dof] = ws->qdd[crane.portal_crane][kTravelDof];
+        continue;
+      }
       const double before = d.speed;
       UpdateDriveSpeed(CraneDriveLimits(crane, dof), CraneDriveCommand(crane, cmd, dof),
                        cmd.emergency_stop, model.dt_s, &d);
@@ -417,8 +423,13 @@ void Integrate(const Model& model, const Workspace& ws, State* state) noexcept {
   for (int i = 0; i < nc; ++i) {
     CraneState& cs = state->cranes[i];
     const CraneModel& crane = model.cranes[i];
-    for (int dof = 0; dof < crane.tree.num_dofs; ++dof)
+    for (int dof = 0; dof < crane.tree.num_dofs; ++dof) {
+      if (dof == kTravelDof && crane.portal_crane >= 0) {
+        cs.travel = state->cranes[crane.portal_crane].travel;  // (integrated first)
+        continue;
+      }
       IntegrateDrive(CraneDriveLimits(crane, dof), dt, &CraneDrive(crane, &cs, dof));
+    }
     rigging::IntegrateWinch(crane.rigging.winch, dt, &cs.rigging.winch);
     rigging::IntegrateHook(crane.rigging, ws.rigging[i], dt, &cs.rigging.hook);
   }
@@ -506,7 +517,14 @@ void FillOutputs(const Model& model, const State& state, const Workspace& ws,
     o.trolley_rate_mps = cs.trolley.speed;
     const crane::CraneData& cd = ws.crane_data[i];
     if (crane.kind == CraneKind::kGantry) {
-      o.travel_force_N = cd.tau[kTravelDof];
+      // A portal's travel force is reported on its owner: the travel dofs of the trees of all
+      // the trolleys on it are one joint, so their forces add (a second trolley reports 0).
+      o.travel_force_N = 0.0;
+      if (crane.portal_crane < 0) {
+        for (int k = 0; k < out->num_cranes; ++k)
+          if (k == i || model.cranes[k].portal_crane == i)
+            o.travel_force_N += ws.crane_data[k].tau[kTravelDof];
+      }
       o.trolley_force_N = cd.tau[kTrolleyDof];
     } else {
       o.slew_torque_Nm = cd.tau[kSlewDof];

@@ -8,6 +8,8 @@
 //   trolley force = m_trolley a_trolley + m_load a_load,y (trolley and load together), travel
 //   force = (m_portal + m_trolley) a_travel + m_load a_load,x, with the load's acceleration from
 //   its own velocity record (Newton's second law on the subsystem, not the crane's RNEA);
+// - two trolleys on one portal (a goliath's upper and lower trolley) share one beam by the lever
+//   rule, and the portal's travel force is the momentum change of everything it carries;
 // - on a floating box, running the trolley across the deck heels the vessel as its restoring
 //   matrix says for the moved centre of gravity, C [z roll pitch] = dM.
 
@@ -126,6 +128,108 @@ TEST(GantryCraneStep, DriveForcesWhileTheLoadSwingsAreTheMomentumChangeTheyDrive
   EXPECT_GT(peak_trolley, 1.5 * m_trolley * c.trolley.max_accel);  // the swing loads the drive
   EXPECT_LT(worst_trolley, 1e-9 * peak_trolley);
   EXPECT_LT(worst_travel, 1e-9 * peak_travel);
+}
+
+// A goliath with two trolleys under one portal (crane 1's trolley runs on crane 0's portal, 4 m
+// lower), both hoists holding one 200 t beam at points 8 m and 12 m either side of its centre of
+// gravity, the trolleys straight above them.
+Model TandemLift() {
+  Model m;
+  CraneModel upper = validation::GoliathCrane(-1, Vec3::Zero());
+  CraneModel lower = upper;
+  lower.id = "goliath_lower";
+  lower.portal_crane = 0;
+  lower.gantry.girder_mass_kg = lower.gantry.leg_mass_kg = 0.0;
+  lower.gantry.height_m = 46.0;
+  lower.gantry.trolley.mass_kg = 40e3;
+  lower.travel = DriveLimits{};  // unused: the portal is crane 0's
+  upper.rigging.p_LA = Vec3(0.0, -8.0, 1.5);
+  lower.rigging.p_LA = Vec3(0.0, 12.0, 1.5);
+  m.cranes = {upper, lower};
+  m.payloads.push_back(MakeBoxPayload("beam", Vec3(3.0, 30.0, 3.0), 200e3));
+  InitialConditions::Crane ic;
+  ic.travel_m = 5.0;
+  ic.trolley_m = -8.0;
+  ic.paid_out_m = 20.0;
+  m.initial.cranes.push_back(ic);
+  ic.trolley_m = 12.0;
+  ic.paid_out_m = 16.0;  // the same height below both hoist points
+  m.initial.cranes.push_back(ic);
+  return m;
+}
+
+TEST(GantryCraneStep, TwoTrolleysOnOnePortalShareTheLoadByTheLeverRule) {
+  Sim sim(TandemLift());
+  sim.Run(1);
+  const double g = sim.model.gravity_mps2;
+  const RigidTransform& X_WL = sim.state.payloads[0].X_WL;
+  // Vertical wires: T1 + T2 = W and T1 x1 = T2 x2 about the centre of gravity, with the
+  // attachment points' horizontal distances from it as they hang.
+  const double x1 = std::abs((X_WL.q_AB * sim.model.cranes[0].rigging.p_LA).y());
+  const double x2 = std::abs((X_WL.q_AB * sim.model.cranes[1].rigging.p_LA).y());
+  const double W = 200e3 * g;
+  const double t1 = W * x2 / (x1 + x2), t2 = W * x1 / (x1 + x2);
+  const CraneOutputs& o1 = sim.out.cranes[0];
+  const CraneOutputs& o2 = sim.out.cranes[1];
+  std::printf("tandem: T1 %.6e N (lever rule %.6e), T2 %.6e N (%.6e), beam tilt %.2e rad\n",
+              o1.hook_load_N, t1, o2.hook_load_N, t2, sim.out.payloads[0].rpy_WL.roll_rad);
+  EXPECT_NEAR(o1.hook_load_N / t1, 1.0, 1e-4);
+  EXPECT_NEAR(o2.hook_load_N / t2, 1.0, 1e-4);
+  EXPECT_NEAR(t1 / W, 0.6, 0.01);  // test premise: 12 / 20 of the weight on the upper hoist
+}
+
+// The portal's travel drive moves both trolleys (the second trolley's own travel command is not
+// a drive); its force is the momentum change of the portal, both trolleys and the beam.
+TEST(GantryCraneStep, OnePortalCarriesBothTrolleysAndTheirLoad) {
+  Sim sim(TandemLift());
+  const CraneModel& upper = sim.model.cranes[0];
+  const CraneModel& lower = sim.model.cranes[1];
+  const double dt = sim.model.dt_s;
+  const double m_moving =
+      PortalMass(upper.gantry) + upper.gantry.trolley.mass_kg + lower.gantry.trolley.mass_kg;
+  sim.inputs.cranes[0].travel = 1.0;
+  sim.inputs.cranes[1].travel = -1.0;  // ignored: crane 1 has no travel drive of its own
+  sim.Run(1);
+  const double start = m_moving * upper.travel.max_accel;
+  std::printf("tandem start: portal travel force %.6e N (M a %.6e N)\n",
+              sim.out.cranes[0].travel_force_N, start);
+  EXPECT_NEAR(sim.out.cranes[0].travel_force_N / start, 1.0, 1e-9);
+  EXPECT_EQ(sim.out.cranes[1].travel_force_N, 0.0);
+  double worst = 0.0, peak = 0.0;
+  for (int i = 0; i < 12000; ++i) {
+    if (i == 6000) sim.inputs.cranes[0].travel = 0.0;
+    const Vec3 v_load = sim.state.payloads[0].v_WL_W;
+    const double v_travel = sim.state.cranes[0].travel.speed;
+    sim.StepOnce();
+    ASSERT_EQ(sim.state.cranes[1].travel.position, sim.state.cranes[0].travel.position);
+    const double a_load = (sim.state.payloads[0].v_WL_W - v_load).x() / dt;
+    const double a_travel = (sim.state.cranes[0].travel.speed - v_travel) / dt;
+    const double expected = m_moving * a_travel + 200e3 * a_load;
+    worst = std::max(worst, std::abs(sim.out.cranes[0].travel_force_N - expected));
+    peak = std::max(peak, std::abs(sim.out.cranes[0].travel_force_N));
+  }
+  std::printf("tandem travel: force vs momentum change %.2e N of %.3e N peak; travelled %.3f m\n",
+              worst, peak, sim.state.cranes[0].travel.position - 5.0);
+  EXPECT_GT(sim.state.cranes[0].travel.position - 5.0, 2.0);
+  EXPECT_LT(worst, 1e-9 * peak);
+}
+
+// Sharing a portal needs the same rails, an owner that comes first, and one set of portal masses.
+TEST(GantryCraneStep, ASharedPortalIsChecked) {
+  Model m = TandemLift();
+  m.cranes[1].X_VC.p_AB.x() = 1.0;
+  EXPECT_NE(FinalizeModel(&m).find("rails"), std::string::npos);
+  m = TandemLift();
+  m.cranes[1].gantry.girder_mass_kg = 1e3;
+  EXPECT_NE(FinalizeModel(&m).find("massless"), std::string::npos);
+  m = TandemLift();
+  m.initial.cranes[1].travel_m = 4.0;
+  EXPECT_NE(FinalizeModel(&m).find("initial travel"), std::string::npos);
+  m = TandemLift();
+  m.cranes[1].portal_crane = 1;
+  EXPECT_NE(FinalizeModel(&m).find("before"), std::string::npos);
+  m = TandemLift();
+  EXPECT_EQ(FinalizeModel(&m), "");
 }
 
 BoxVesselSpec Osv(double damping_ratio) {

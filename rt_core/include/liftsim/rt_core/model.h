@@ -170,6 +170,13 @@ struct CraneModel {
   GantryGeometry gantry;
   DriveLimits travel;
   DriveLimits trolley;
+  // A goliath's second trolley (with its own hoist): the index of the gantry crane whose portal
+  // this gantry's trolley runs on, -1 for its own. That crane comes first in the model, owns the
+  // portal (its rails X_VC, vessel and initial travel are this one's; this one's girder and legs
+  // are massless) and its travel drive moves both: this one's travel command and limits are
+  // unused, and the portal's travel force (outputs) is reported on the owner, including the
+  // share of this trolley and its load.
+  int portal_crane = -1;
   // Winch (speed, power, brake, hook limits), n-fall reeved hoist wire, hook block and slings to
   // the payload's padeyes, or the single wire to its attachment point (rigging/rigging_model.h).
   rigging::RiggingModel rigging;
