@@ -24,8 +24,13 @@ std::vector<std::string> CsvColumns(const Model& model) {
     add(v.id, {"x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad", "wave_eta_m"});
   }
   for (const CraneModel& cr : model.cranes) {
-    add(cr.id, {"slew_rad", "luff_rad", "paid_out_m", "tension_N", "tip_x_m", "tip_y_m", "tip_z_m",
-                "slew_cmd", "luff_cmd", "hoist_cmd"});
+    if (cr.kind == CraneKind::kGantry) {
+      add(cr.id, {"travel_m", "trolley_m", "paid_out_m", "tension_N", "tip_x_m", "tip_y_m",
+                  "tip_z_m", "travel_cmd", "trolley_cmd", "hoist_cmd"});
+    } else {
+      add(cr.id, {"slew_rad", "luff_rad", "paid_out_m", "tension_N", "tip_x_m", "tip_y_m",
+                  "tip_z_m", "slew_cmd", "luff_cmd", "hoist_cmd"});
+    }
   }
   for (const PayloadModel& p : model.payloads) {
     add(p.id, {"x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad"});
@@ -49,14 +54,15 @@ void FormatCsvRow(const Model& model, const Outputs& o, std::string* line) {
   }
   for (std::size_t i = 0; i < model.cranes.size(); ++i) {
     const CraneOutputs& c = o.cranes[i];
-    Append(c.slew_rad, line);
-    Append(c.luff_rad, line);
+    const bool gantry = model.cranes[i].kind == CraneKind::kGantry;
+    Append(gantry ? c.travel_m : c.slew_rad, line);
+    Append(gantry ? c.trolley_m : c.luff_rad, line);
     Append(c.paid_out_m, line);
     Append(c.tension_N, line);
     for (int j = 0; j < 3; ++j)
       Append(c.p_WT(j), line);
-    Append(c.command.slew, line);
-    Append(c.command.luff, line);
+    Append(gantry ? c.command.travel : c.command.slew, line);
+    Append(gantry ? c.command.trolley : c.command.luff, line);
     Append(c.command.hoist, line);
   }
   for (std::size_t j = 0; j < model.payloads.size(); ++j) {

@@ -15,12 +15,20 @@ std::string FormatStatusLine(const Model& model, const Snapshot& s, const Status
   if (!model.cranes.empty()) {
     const CraneOutputs& c = o.cranes[0];
     constexpr double kDeg = 180.0 / std::numbers::pi;
-    n = std::snprintf(buf, sizeof buf,
-                      " | %s slew %6.1f deg luff %5.1f deg paid %6.2f m T %8.1f kN cmd "
-                      "%+.2f/%+.2f/%+.2f",
-                      model.cranes[0].id.c_str(), c.slew_rad * kDeg, c.luff_rad * kDeg,
-                      c.paid_out_m, c.tension_N * 1e-3, c.command.slew, c.command.luff,
-                      c.command.hoist);
+    if (model.cranes[0].kind == CraneKind::kGantry) {
+      n = std::snprintf(buf, sizeof buf,
+                        " | %s travel %7.2f m trolley %6.2f m paid %6.2f m T %8.1f kN cmd "
+                        "%+.2f/%+.2f/%+.2f",
+                        model.cranes[0].id.c_str(), c.travel_m, c.trolley_m, c.paid_out_m,
+                        c.tension_N * 1e-3, c.command.travel, c.command.trolley, c.command.hoist);
+    } else {
+      n = std::snprintf(buf, sizeof buf,
+                        " | %s slew %6.1f deg luff %5.1f deg paid %6.2f m T %8.1f kN cmd "
+                        "%+.2f/%+.2f/%+.2f",
+                        model.cranes[0].id.c_str(), c.slew_rad * kDeg, c.luff_rad * kDeg,
+                        c.paid_out_m, c.tension_N * 1e-3, c.command.slew, c.command.luff,
+                        c.command.hoist);
+    }
     line.append(buf, static_cast<std::size_t>(n));
   }
   if (e.has_can) {

@@ -36,6 +36,25 @@ TEST(Csv, ColumnsAreNamedAfterEntitiesWithUnits) {
   }
 }
 
+TEST(Csv, AGantryCraneHasTravelAndTrolleyColumns) {
+  Model m = TwoEntityModel();
+  m.cranes[0].kind = CraneKind::kGantry;
+  const std::vector<std::string> c = CsvColumns(m);
+  for (const char* name :
+       {"main.travel_m", "main.trolley_m", "main.travel_cmd", "main.trolley_cmd"})
+    EXPECT_NE(std::find(c.begin(), c.end(), name), c.end()) << name;
+  EXPECT_EQ(std::find(c.begin(), c.end(), "main.slew_rad"), c.end());
+  Outputs o;
+  o.cranes[0].travel_m = 12.5;
+  o.cranes[0].trolley_m = -3.25;
+  o.cranes[0].slew_rad = 99.0;
+  std::string line;
+  FormatCsvRow(m, o, &line);
+  EXPECT_EQ(static_cast<std::size_t>(std::count(line.begin(), line.end(), ',') + 1), c.size());
+  EXPECT_NE(line.find(",12.5,-3.25,"), std::string::npos) << line;
+  EXPECT_EQ(line.find("99"), std::string::npos) << line;
+}
+
 TEST(Csv, RowsHaveOneFieldPerColumnAndExactDoubles) {
   const Model m = TwoEntityModel();
   Outputs o;

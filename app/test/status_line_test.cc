@@ -31,6 +31,22 @@ TEST(StatusLine, ShowsTimeJointsTensionAndWatchdog) {
   EXPECT_EQ(line.find('\n'), std::string::npos);
 }
 
+TEST(StatusLine, ShowsAGantryCranesTravelAndTrolley) {
+  Model m;
+  CraneModel c;
+  c.id = "goliath";
+  c.kind = CraneKind::kGantry;
+  m.cranes.push_back(c);
+  Snapshot s;
+  s.outputs.cranes[0].travel_m = 15.25;
+  s.outputs.cranes[0].trolley_m = -4.5;
+  s.outputs.cranes[0].command.trolley = 0.75;
+  const std::string line = FormatStatusLine(m, s, StatusExtras{});
+  EXPECT_NE(line.find("goliath travel   15.25 m trolley  -4.50 m"), std::string::npos) << line;
+  EXPECT_NE(line.find("+0.75"), std::string::npos) << line;
+  EXPECT_EQ(line.find("slew"), std::string::npos) << line;
+}
+
 TEST(StatusLine, ShowsJoystickEstopNeutralHoldAndIgnoredFrames) {
   Model m;
   m.cranes.emplace_back();
