@@ -61,7 +61,11 @@ void ApplyInputs(const Model& model, const Inputs& inputs, State* state, Workspa
                                                         model.significant_wave_height_m);
       ws->lmi[i] = crane_control::UpdateLmi(crane.control.lmi, rig.wire.n_falls * rope_tension, swl,
                                             &cs.control.lmi);
-      crane_control::ApplyLmiCutouts(ws->lmi[i], &cmd);
+      if (crane.kind == CraneKind::kGantry) {
+        crane_control::ApplyGantryLmiCutouts(ws->lmi[i], HoistTipInBase(crane, cs).p_CT.y(), &cmd);
+      } else {
+        crane_control::ApplyLmiCutouts(ws->lmi[i], &cmd);
+      }
     }
     // The drives follow their commands kinematically; their speed change over the step is the
     // joint acceleration the crane's dynamics (stage 5) take as prescribed.

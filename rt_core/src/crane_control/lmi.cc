@@ -32,4 +32,12 @@ void ApplyLmiCutouts(const LmiReading& reading, CraneCommand* command) noexcept 
   command->luff = std::max(command->luff, 0.0);
 }
 
+void ApplyGantryLmiCutouts(const LmiReading& reading, double outreach_m,
+                           CraneCommand* command) noexcept {
+  if (!reading.cutout) return;
+  command->hoist = std::min(command->hoist, 0.0);
+  if (outreach_m > 0.0) command->trolley = std::min(command->trolley, 0.0);
+  if (outreach_m < 0.0) command->trolley = std::max(command->trolley, 0.0);
+}
+
 }  // namespace liftsim::crane_control

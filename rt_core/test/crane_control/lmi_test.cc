@@ -80,5 +80,34 @@ TEST(Lmi, CutoutsBlockHoistUpAndBoomDownOnly) {
   EXPECT_EQ(c.luff, -0.4);
 }
 
+// A gantry's cut-out blocks hoisting and the trolley running outwards, on either side of the
+// rails' centre line; travel and running inwards stay free.
+TEST(Lmi, GantryCutoutBlocksHoistUpAndTrolleyOutwards) {
+  LmiReading r;
+  r.cutout = true;
+  CraneCommand c;
+  c.hoist = 0.7;
+  c.trolley = 0.5;
+  c.travel = -0.8;
+  ApplyGantryLmiCutouts(r, 10.0, &c);
+  EXPECT_EQ(c.hoist, 0.0);
+  EXPECT_EQ(c.trolley, 0.0);
+  EXPECT_EQ(c.travel, -0.8);
+  c.trolley = -0.5;  // inwards from +10 m
+  ApplyGantryLmiCutouts(r, 10.0, &c);
+  EXPECT_EQ(c.trolley, -0.5);
+  ApplyGantryLmiCutouts(r, -10.0, &c);  // outwards from -10 m
+  EXPECT_EQ(c.trolley, 0.0);
+  c.trolley = 0.5;
+  ApplyGantryLmiCutouts(r, -10.0, &c);
+  EXPECT_EQ(c.trolley, 0.5);
+  r.cutout = false;
+  c.hoist = 0.7;
+  c.trolley = -0.5;
+  ApplyGantryLmiCutouts(r, -10.0, &c);
+  EXPECT_EQ(c.hoist, 0.7);
+  EXPECT_EQ(c.trolley, -0.5);
+}
+
 }  // namespace
 }  // namespace liftsim::crane_control

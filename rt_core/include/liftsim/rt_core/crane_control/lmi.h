@@ -24,4 +24,10 @@ LmiReading UpdateLmi(const LmiModel& lmi, double hook_load_N, double swl_N,
 // and boom down (luff < 0, the radius grows). Lowering, boom up and slewing stay free.
 void ApplyLmiCutouts(const LmiReading& reading, CraneCommand* command) noexcept;
 
+// A gantry crane's: hoist up and the trolley moving outwards (away from the rails' centre line,
+// its radius; outreach_m is the hook's signed y in the rail frame). Lowering, travel and the
+// trolley moving inwards stay free.
+void ApplyGantryLmiCutouts(const LmiReading& reading, double outreach_m,
+                           CraneCommand* command) noexcept;
+
 }  // namespace liftsim::crane_control
