@@ -5,7 +5,7 @@
 namespace liftsim {
 
 contact::ContactGeometry MakeModelContacts(const Model& model, const ContactMaterial& material,
-                                           bool seabed) {
+                                           bool seabed, const std::vector<GroundBox>& ground) {
   contact::ContactGeometry g;
   std::vector<int> payload_shapes, other_shapes;
   for (std::size_t j = 0; j < model.payloads.size() && j < kMaxPayloads; ++j) {
@@ -38,6 +38,16 @@ contact::ContactGeometry MakeModelContacts(const Model& model, const ContactMate
     s.body = kWorldContactBody;
     s.plane_normal_S = Vec3::UnitZ();
     s.plane_offset_m = -model.sea.water_depth_m;
+    other_shapes.push_back(static_cast<int>(g.shapes.size()));
+    g.shapes.push_back(s);
+  }
+  for (const GroundBox& box : ground) {
+    contact::ShapeDesc s;
+    s.name = "ground:" + box.id;
+    s.kind = contact::ShapeKind::kBox;
+    s.body = kWorldContactBody;
+    s.X_BS = box.X_WS;
+    s.half_extents_m = 0.5 * box.size_m;
     other_shapes.push_back(static_cast<int>(g.shapes.size()));
     g.shapes.push_back(s);
   }

@@ -52,5 +52,26 @@ TEST(ModelContacts, ShapeOnAMissingBodyIsAnError) {
   EXPECT_NE(e.find("vessel:osv"), std::string::npos) << e;
 }
 
+// Ground boxes (a quay) are world shapes paired with every payload.
+TEST(ModelContacts, GroundBoxesAreWorldShapesPairedWithThePayloads) {
+  Model m = testing::FixedCraneModel();
+  GroundBox quay;
+  quay.id = "quay";
+  quay.X_WS.p_AB = Vec3(10.0, 0.0, -1.0);
+  quay.size_m = Vec3(40.0, 30.0, 6.0);
+  const contact::ContactGeometry g = MakeModelContacts(m, {0.2, 0.5}, true, {quay});
+  ASSERT_EQ(g.shapes.size(), 2u);  // the payload and the quay (calm deep sea: no seabed)
+  EXPECT_EQ(g.shapes[1].name, "ground:quay");
+  EXPECT_EQ(g.shapes[1].body, kWorldContactBody);
+  EXPECT_EQ(g.shapes[1].kind, contact::ShapeKind::kBox);
+  EXPECT_TRUE(g.shapes[1].X_BS.p_AB.isApprox(Vec3(10.0, 0.0, -1.0)));
+  EXPECT_TRUE(g.shapes[1].half_extents_m.isApprox(Vec3(20.0, 15.0, 3.0)));
+  ASSERT_EQ(g.pairs.size(), 1u);
+  EXPECT_EQ(g.pairs[0].shape_a, 0);
+  EXPECT_EQ(g.pairs[0].shape_b, 1);
+  EXPECT_DOUBLE_EQ(g.pairs[0].friction, 0.5);
+  EXPECT_EQ(contact::ValidateContactGeometry(g), "");
+}
+
 }  // namespace
 }  // namespace liftsim

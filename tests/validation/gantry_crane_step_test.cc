@@ -8,6 +8,8 @@
 //   trolley force = m_trolley a_trolley + m_load a_load,y (trolley and load together), travel
 //   force = (m_portal + m_trolley) a_travel + m_load a_load,x, with the load's acceleration from
 //   its own velocity record (Newton's second law on the subsystem, not the crane's RNEA);
+// - a block resting on the quay (a ground box) stays still under its weight, and hangs with it
+//   after lift-off;
 // - two trolleys on one portal (a goliath's upper and lower trolley) share one beam by the lever
 //   rule, and the portal's travel force is the momentum change of everything it carries;
 // - on a floating box, running the trolley across the deck heels the vessel as its restoring
@@ -22,6 +24,7 @@
 
 #include "liftsim/rt_core/box_hull.h"
 #include "liftsim/rt_core/crane_structure.h"
+#include "liftsim/rt_core/model_contacts.h"
 #include "liftsim/rt_core/step.h"
 #include "step_sim.h"
 #include "validation_cranes.h"
@@ -230,6 +233,67 @@ TEST(GantryCraneStep, ASharedPortalIsChecked) {
   EXPECT_NE(FinalizeModel(&m).find("before"), std::string::npos);
   m = TandemLift();
   EXPECT_EQ(FinalizeModel(&m), "");
+}
+
+// The goliath on a quay (rails at the quay's top, z = 3 m) over a 150 t block resting on it,
+// its single wire just taut to the block's top centre; the quay a ground box of the world.
+Model BlockOnTheQuay() {
+  Model m;
+  CraneModel c = validation::GoliathCrane(-1, Vec3(0.0, 0.0, 3.0));
+  c.rigging.p_LA = Vec3(0.0, 0.0, 2.0);
+  m.cranes.push_back(c);
+  m.payloads.push_back(MakeBoxPayload("block", Vec3(12.0, 10.0, 4.0), 150e3));
+  m.initial.cranes.push_back({});  // paid out: just taut
+  m.initial.payloads.push_back({true, -1, {Quat::Identity(), Vec3(0.0, 0.0, 5.0)}});
+  GroundBox quay;
+  quay.id = "quay";
+  quay.X_WS.p_AB = Vec3(0.0, 20.0, -2.0);
+  quay.size_m = Vec3(200.0, 100.0, 10.0);
+  m.contacts = MakeModelContacts(m, {0.2, 0.3}, true, {quay});
+  return m;
+}
+
+TEST(GantryCraneStep, RestsOnTheQuayThenHangsWithItsWeight) {
+  Sim sim(BlockOnTheQuay());
+  const double weight = 150e3 * sim.model.gravity_mps2;
+  const Vec3 p0 = sim.state.payloads[0].X_WL.p_AB;
+  double max_move = 0.0, force_sum = 0.0;
+  int n = 0;
+  while (sim.time() < 60.0 - 1e-9) {
+    sim.StepOnce();
+    max_move = std::max(max_move, (sim.state.payloads[0].X_WL.p_AB - p0).norm());
+    if (sim.time() > 10.0) {
+      force_sum += sim.out.payloads[0].contact_force_W.z();
+      ++n;
+    }
+  }
+  std::printf("on the quay 60 s: max displacement %.3g mm, mean contact force / m g - 1 = %.2e\n",
+              max_move * 1e3, force_sum / n / weight - 1.0);
+  EXPECT_LT(max_move, 1e-3);
+  EXPECT_NEAR(force_sum / n / weight, 1.0, 1e-3);
+  EXPECT_TRUE(sim.out.payloads[0].in_contact);
+  // Lift-off: hoist for 6 s, hold 30 s.
+  sim.inputs.cranes[0].hoist = 1.0;
+  while (sim.time() < 66.0 - 1e-9)
+    sim.StepOnce();
+  sim.inputs.cranes[0].hoist = 0.0;
+  double load_sum = 0.0;
+  n = 0;
+  bool touched = false;
+  while (sim.time() < 96.0 - 1e-9) {
+    sim.StepOnce();
+    if (sim.time() > 70.0) touched = touched || sim.out.payloads[0].in_contact;
+    if (sim.time() > 91.0) {
+      load_sum += sim.out.cranes[0].hook_load_N;
+      ++n;
+    }
+  }
+  const double clearance = sim.state.payloads[0].X_WL.p_AB.z() - p0.z();
+  std::printf("after lift-off: %.2f m clear, hook load / m g - 1 = %.2e\n", clearance,
+              load_sum / n / weight - 1.0);
+  EXPECT_FALSE(touched);
+  EXPECT_GT(clearance, 0.5);
+  EXPECT_NEAR(load_sum / n / weight, 1.0, 1e-3);
 }
 
 BoxVesselSpec Osv(double damping_ratio) {
