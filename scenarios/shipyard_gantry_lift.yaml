@@ -1,7 +1,10 @@
 # A heavy lift in a shipyard: a goliath (gantry) crane on the quay holds a 150 t steel block (a
-# ship's hull section) on a four-fall hook block and four slings, just lifted clear of the quay:
-# ready to travel it along the rails, trolley it across the span, lower or hoist it (pendulum
-# motion of the block under the portal's and the trolley's accelerations).
+# ship's hull section) with its two trolleys, the upper one on the girder and the lower one
+# under it (portal: goliath), each on a four-fall hook block and two slings to one side of the
+# block, just lifted clear of the quay: ready to travel it along the rails, trolley it across the
+# span, lower, hoist or tilt it (pendulum motion of the block under the portal's and the
+# trolleys' accelerations). The lift points are 2 m and 4 m either side of the block's centre
+# of gravity: by the lever rule the upper hoist carries 2/3 of it (100 t), the lower 1/3 (50 t).
 # No vessel and no sea state: calm water, the crane fixed to the world. Format: docs/scenarios.md.
 #
 # The quay itself is not modelled (rt_core has no ground shape for the world, only the seabed
@@ -10,9 +13,10 @@
 liftsim_scenario: 1
 name: shipyard_gantry_lift
 description: >-
-  Shipyard goliath crane, 60 m span, 50 m under the trolley (400 t girder, two 150 t legs, 60 t
-  trolley), fixed on its rails on the quay; a 150 t, 12 m x 10 m x 4 m steel block hangs on four
-  14 m slings from a 6 t hook block on four falls, 2.8 m above the quay.
+  Shipyard goliath crane, 60 m span, 50 m under the upper trolley (400 t girder, two 150 t legs,
+  60 t upper and 40 t lower trolley), fixed on its rails on the quay; a 150 t, 12 m x 10 m x 4 m
+  steel block hangs 2.8 m above the quay from both trolleys' hook blocks (6 t and 4 t, four falls
+  each), on two 12.6 m slings each, 100 t on the upper hoist and 50 t on the lower.
 
 simulation:
   dt_s: 0.001
@@ -38,12 +42,13 @@ cranes:
       hoist_point_m: [0.0, 0.0, -1.5]
     # 200 m of rails (end stops at +-100 m); a goliath's portal travels at up to 30 m/min.
     travel: {initial_m: 0.0, min_m: -100.0, max_m: 100.0, max_speed_mps: 0.5, max_accel_mps2: 0.2}
-    # The trolley stays 5 m inside the legs (abs(min_m), abs(max_m) <= span_m / 2 = 30 m).
-    trolley: {initial_m: 0.0, min_m: -25.0, max_m: 25.0, max_speed_mps: 0.5, max_accel_mps2: 0.2}
+    # The trolley stays 5 m inside the legs (abs(min_m), abs(max_m) <= span_m / 2 = 30 m); it
+    # starts 2 m to the -y side of mid-span, above its padeyes on the block.
+    trolley: {initial_m: -2.0, min_m: -25.0, max_m: 25.0, max_speed_mps: 0.5, max_accel_mps2: 0.2}
     # Four falls: the hook moves at a quarter of the line speed (0.1 m/s, 6 m/min, at full
     # speed). 120 m paid out: the hook hangs 30 m below the hoist point, at z = 21.5 m; the
     # slings stand 11.6 m, the block's top at z = 9.9 m, its bottom 2.9 m above the quay (2.8 m
-    # with the rope's and the slings' stretch under the load).
+    # with the ropes' and the slings' stretch under the load).
     # Hook limits: up to 3 m under the trolley (12 m), down to the block's bottom about 0.5 m
     # above the quay (129 m).
     hoist:
@@ -59,17 +64,65 @@ cranes:
     # 64 mm rope (EA of one fall, as the OSV crane's), 17 kg/m; 40 m of it between the drum on
     # the girder and the trolley's sheaves, and in the dead end.
     wire: {ea_N: 2.6e8, mass_kgpm: 17, fixed_length_m: 40}
-    # Four 14 m slings to the block's top corners (the default padeyes, 7.8 m from its centre):
-    # 56 deg above horizontal. 48 mm wire-rope slings: EA = 0.6 d^2 x 100 GPa = 1.4e8 N.
+    # Two 12.6 m slings to the padeyes 2 m to the -y side of the block's centre, 5 m either side
+    # of it along x: 67 deg above horizontal. 48 mm wire-rope slings: EA = 0.6 d^2 x 100 GPa =
+    # 1.4e8 N.
     rigging:
       hook_mass_kg: 6000
-      slings: {length_m: 14.0, ea_N: 1.4e8}
+      slings:
+        length_m: 12.6
+        ea_N: 1.4e8
+        padeyes_m: [[5.0, -2.0, 2.0], [-5.0, -2.0, 2.0]]
     # 200 t SWL anywhere across the span (the chart's radius is the trolley's outreach from the
     # rails' centre line).
     control:
       load_chart:
         radius_m: [0, 30]
         capacity_kg: [200000, 200000]
+    payload: block
+
+  # The lower trolley, running on the girder's bottom flange (46 m above the rails, the girder
+  # being 8 m deep about 50 m) with its own hoist: on the portal of goliath, whose rails, travel
+  # drive (it moves both trolleys), span, girder and legs it shares (no base, travel, span_m,
+  # girder or legs here). The trolleys are at different heights and may pass each other; their
+  # ropes' and hooks' clearance is not modelled.
+  - id: goliath_lower
+    kind: gantry
+    portal: goliath
+    gantry:
+      height_m: 46
+      trolley: {mass_kg: 40000, size_m: [8.0, 6.0, 3.0], center_m: [0.0, 0.0, -1.5]}
+      # The hoist rope leaves its sheave block at the trolley's underside: 3 + 46 - 3 = 46 m
+      # above the water.
+      hoist_point_m: [0.0, 0.0, -3.0]
+    # 4 m to the +y side of mid-span, above the block's other pair of padeyes.
+    trolley: {initial_m: 4.0, min_m: -25.0, max_m: 25.0, max_speed_mps: 0.5, max_accel_mps2: 0.2}
+    # Four falls; 98 m paid out: its hook hangs 24.5 m below the hoist point, at z = 21.5 m,
+    # level with the upper trolley's. Hook limits: up to 3 m under the trolley (12 m), down to
+    # the block's bottom about 0.5 m above the quay (107 m, with the upper hook at 129 m).
+    hoist:
+      initial_paid_out_m: 98
+      min_paid_out_m: 12
+      max_paid_out_m: 107
+      max_speed_mps: 0.4
+      max_accel_mps2: 0.2
+      falls: 4
+      power_kW: 150            # full line speed up to a line pull of 375 kN
+      brake_capacity_N: 3.1e5  # 1.25 x the line pull at the chart's 100 t (245 kN a fall)
+      efficiency: 0.96
+    wire: {ea_N: 2.6e8, mass_kgpm: 17, fixed_length_m: 40}
+    # Two 12.6 m slings to the padeyes 4 m to the +y side of the block's centre.
+    rigging:
+      hook_mass_kg: 4000
+      slings:
+        length_m: 12.6
+        ea_N: 1.4e8
+        padeyes_m: [[5.0, 4.0, 2.0], [-5.0, 4.0, 2.0]]
+    # 100 t SWL anywhere across the span.
+    control:
+      load_chart:
+        radius_m: [0, 30]
+        capacity_kg: [100000, 100000]
     payload: block
 
 payloads:

@@ -359,6 +359,7 @@ const KindKey kGantryOnlyKeys[] = {
     {"gantry", "the portal's and the trolley's geometry and masses"},
     {"travel", "the portal's drive along its rails"},
     {"trolley", "the trolley's drive across the girder"},
+    {"portal", "the gantry crane whose portal this crane's trolley runs on"},
 };
 
 struct Hoist {
@@ -391,6 +392,12 @@ struct CraneEntry {
   InitialConditions::Crane initial;
   std::optional<Ref> vessel;
   std::optional<Ref> payload;
+  // A gantry crane's trolley on another gantry crane's portal (`portal`, resolved in Load), and
+  // what messages say of it ("" for a crane with its own portal).
+  std::optional<Ref> portal;
+  std::string on_portal;
+  bool kind_ok = false;                // `kind` is absent, boom or gantry
+  std::optional<LinearDrive> trolley;  // a gantry crane's trolley drive, when read without error
   std::optional<Hoist> hoist;
   std::optional<RiggingEntry> rig;
   bool has_rigging = false;  // the `rigging` key is given (even if erroneous)
@@ -437,9 +444,19 @@ class Loader {
   void ReadStructure(const MapReader& crane, CraneEntry* out);
   // A boom crane's geometry and drives: boom_foot_m, boom_length_m, slew, luff, jib, structure.
   void ReadBoomCrane(const MapReader& crane, CraneEntry* out);
-  // A gantry crane's geometry and drives: gantry, travel, trolley.
+  // A gantry crane's geometry and drives: gantry, travel, trolley (not travel, gantry.span_m,
+  // .girder and .legs for a trolley on another crane's portal, out->portal).
   void ReadGantryCrane(const MapReader& crane, CraneEntry* out);
-  std::optional<GantryGeometry> ReadGantry(const MapReader& crane);
+  // `on_portal`: CraneEntry::on_portal.
+  std::optional<GantryGeometry> ReadGantry(const MapReader& crane, const std::string& on_portal);
+  // The trolley's end stops within the span (between the legs); `span` names it.
+  void CheckTrolleyInSpan(const LinearDrive& trolley, double span_m,
+                          const std::string& span = "gantry.span_m");
+  // A trolley on another crane's portal (c->portal, cranes[i]): resolves the portal's owner,
+  // checks it and inherits its rails, vessel, span and initial travel. False when it cannot
+  // (reported, or an error of the owner's reported there).
+  bool ResolvePortal(std::size_t i, std::vector<CraneEntry>* cranes,
+                     const std::vector<std::string>& crane_ids);
   std::optional<LinearDrive> ReadLinearDrive(const MapReader& crane, std::string_view key);
   std::optional<Hoist> ReadHoist(const MapReader& crane);
   std::optional<RiggingEntry> ReadRigging(const MapReader& crane);
@@ -1399,21 +1416,41 @@ std::optional<LinearDrive> Loader::ReadLinearDrive(const MapReader& crane, std::
   return d;
 }
 
-std::optional<GantryGeometry> Loader::ReadGantry(const MapReader& crane) {
+std::optional<GantryGeometry> Loader::ReadGantry(const MapReader& crane,
+                                                 const std::string& on_portal) {
   const auto m = crane.Map("gantry", Need::kRequired,
                            {"span_m", "height_m", "girder", "legs", "trolley", "hoist_point_m"});
   if (!m) return std::nullopt;
   const std::size_t before = sink_->count();
   GantryGeometry g;
-  g.span_m = NumberIn(*m, "span_m", Need::kRequired, kPositive).value_or(0.0);
+  const bool portal = !on_portal.empty();
+  if (portal) {
+    // A trolley on another crane's portal: the span, girder and legs are that crane's.
+    if (m->Has("span_m")) {
+      m->Error("span_m",
+               on_portal + "the span is that crane's gantry.span_m (inherited); remove span_m");
+    }
+    for (const std::string part : {"girder", "legs"}) {
+      if (!m->Has(part)) continue;
+      m->Error(part, on_portal +
+                         "the portal's girder and legs, and their masses, are that crane's (its "
+                         "gantry." +
+                         part + "); remove " + part);
+    }
+  } else {
+    g.span_m = NumberIn(*m, "span_m", Need::kRequired, kPositive).value_or(0.0);
+  }
   g.height_m = NumberIn(*m, "height_m", Need::kRequired, kPositive).value_or(0.0);
   // The portal: a girder across the span at height_m on two legs (massless when left out).
-  if (const auto girder = ReadBeamPart(*m, "girder")) {
+  if (portal) {
+    // (reported above)
+  } else if (const auto girder = ReadBeamPart(*m, "girder")) {
     g.girder_mass_kg = girder->mass_kg;
     g.girder_width_m = girder->width_m;
     g.girder_depth_m = girder->depth_m;
   }
-  if (const auto legs = m->Map("legs", Need::kOptional, {"mass_kg", "width_m"})) {
+  if (const auto legs =
+          portal ? std::nullopt : m->Map("legs", Need::kOptional, {"mass_kg", "width_m"})) {
     const auto mass = NumberIn(*legs, "mass_kg", Need::kRequired, Closed(0.0, kMaxPartMass_kg));
     const auto width = NumberIn(*legs, "width_m", Need::kOptional, kPositive);
     if (mass && *mass > 0.0 && !legs->Has("width_m")) {
@@ -1439,32 +1476,45 @@ std::optional<GantryGeometry> Loader::ReadGantry(const MapReader& crane) {
   return g;
 }
 
-void Loader::ReadGantryCrane(const MapReader& m, CraneEntry* out) {
-  CraneModel& c = out->crane;
-  c.kind = CraneKind::kGantry;
-  const std::optional<GantryGeometry> g = ReadGantry(m);
-  if (g) c.gantry = *g;
-  out->structure_loc = LocOf(m, "gantry");
-  if (const auto travel = ReadLinearDrive(m, "travel")) {
-    c.travel = travel->limits;
-    out->initial.travel_m = travel->initial_m;
-  }
-  const auto trolley = ReadLinearDrive(m, "trolley");
-  if (!trolley) return;
-  c.trolley = trolley->limits;
-  out->initial.trolley_m = trolley->initial_m;
-  // The trolley runs on the girder between the legs.
-  if (!g) return;
-  const double half = g->span_m / 2;
+void Loader::CheckTrolleyInSpan(const LinearDrive& trolley, double span_m,
+                                const std::string& span) {
+  const double half = span_m / 2;
   const auto check = [&](double v, const Loc& at, const char* key) {
     if (std::abs(v) <= half) return;
     sink_->Add(at.mark, at.key,
                "the trolley runs on the girder between the legs: |" + std::string(key) +
-                   "| must be at most gantry.span_m / 2 = " + Fmt(half) + " m (got " + Fmt(v) +
-                   ")");
+                   "| must be at most " + span + " / 2 = " + Fmt(half) + " m (got " + Fmt(v) + ")");
   };
-  check(trolley->limits.min, trolley->min_loc, "min_m");
-  check(trolley->limits.max, trolley->max_loc, "max_m");
+  check(trolley.limits.min, trolley.min_loc, "min_m");
+  check(trolley.limits.max, trolley.max_loc, "max_m");
+}
+
+void Loader::ReadGantryCrane(const MapReader& m, CraneEntry* out) {
+  CraneModel& c = out->crane;
+  c.kind = CraneKind::kGantry;
+  const bool portal = !out->on_portal.empty();
+  const std::optional<GantryGeometry> g = ReadGantry(m, out->on_portal);
+  if (g) c.gantry = *g;
+  out->structure_loc = LocOf(m, "gantry");
+  if (portal) {
+    // The portal's travel drive is its owner's: it moves both trolleys (travel limits left
+    // default, unused by rt_core).
+    if (m.Has("travel")) {
+      m.Error("travel", out->on_portal +
+                            "the portal's travel drive (and initial travel) is that crane's, "
+                            "and moves both trolleys; remove travel");
+    }
+  } else if (const auto travel = ReadLinearDrive(m, "travel")) {
+    c.travel = travel->limits;
+    out->initial.travel_m = travel->initial_m;
+  }
+  out->trolley = ReadLinearDrive(m, "trolley");
+  if (!out->trolley) return;
+  c.trolley = out->trolley->limits;
+  out->initial.trolley_m = out->trolley->initial_m;
+  // The trolley runs on the girder between the legs (on a shared portal: checked in Load, with
+  // the owner's span).
+  if (g && !portal) CheckTrolleyInSpan(*out->trolley, g->span_m);
 }
 
 CraneEntry Loader::ReadCrane(const YAML::Node& node, const std::string& path,
@@ -1474,23 +1524,41 @@ CraneEntry Loader::ReadCrane(const YAML::Node& node, const std::string& path,
   const std::size_t before = sink_->count();
   const MapReader m(sink_, node, path, where,
                     {"id", "kind", "vessel", "base", "boom_foot_m", "boom_length_m", "slew", "luff",
-                     "jib", "structure", "gantry", "travel", "trolley", "hoist", "wire", "rigging",
-                     "control", "payload"});
+                     "jib", "structure", "gantry", "travel", "trolley", "portal", "hoist", "wire",
+                     "rigging", "control", "payload"});
   if (!m.valid()) return out;
   CraneModel& c = out.crane;
   if (const auto id = ReadId(m, "crane")) out.id = c.id = *id;
-  out.vessel = ReadRef(m, "vessel");
-  out.payload = ReadRef(m, "payload");
-
-  if (const auto base = m.Map("base", Need::kRequired, {"position_m", "yaw_deg"})) {
-    if (const auto p = Vector3(*base, "position_m", Need::kRequired)) c.X_VC.p_AB = *p;
-    const auto yaw = NumberIn(*base, "yaw_deg", Need::kOptional, Closed(-kMaxSlewDeg, kMaxSlewDeg));
-    c.X_VC.q_AB = Quat(Eigen::AngleAxisd(yaw.value_or(0.0) * kRadPerDeg, Vec3::UnitZ()));
-    out.base_loc = LocOf(*base, "position_m");
-  }
-  // kind: boom (the default) or gantry; each kind's own keys, and none of the other's.
+  const std::size_t before_kind = sink_->count();
   const auto kind = m.String("kind", Need::kOptional);
   const bool gantry = kind && *kind == "gantry";
+  out.kind_ok = sink_->count() == before_kind && (!kind || gantry || *kind == "boom");
+  // A gantry crane's trolley on another gantry crane's portal: the rails (base) and the vessel
+  // are that crane's.
+  if (gantry && m.Has("portal")) {
+    out.portal = ReadRef(m, "portal");
+    out.on_portal = out.portal ? "this crane's trolley runs on the portal of crane '" +
+                                     out.portal->id + "' (portal: " + out.portal->id + "): "
+                               : "this crane's trolley runs on another crane's portal: ";
+  }
+  out.payload = ReadRef(m, "payload");
+  if (!out.on_portal.empty()) {
+    for (const char* key : {"base", "vessel"}) {
+      if (!m.Has(key)) continue;
+      m.Error(key, out.on_portal + "the portal's rails (base) and vessel are that crane's " +
+                       "(inherited); remove " + key);
+    }
+  } else {
+    out.vessel = ReadRef(m, "vessel");
+    if (const auto base = m.Map("base", Need::kRequired, {"position_m", "yaw_deg"})) {
+      if (const auto p = Vector3(*base, "position_m", Need::kRequired)) c.X_VC.p_AB = *p;
+      const auto yaw =
+          NumberIn(*base, "yaw_deg", Need::kOptional, Closed(-kMaxSlewDeg, kMaxSlewDeg));
+      c.X_VC.q_AB = Quat(Eigen::AngleAxisd(yaw.value_or(0.0) * kRadPerDeg, Vec3::UnitZ()));
+      out.base_loc = LocOf(*base, "position_m");
+    }
+  }
+  // kind: boom (the default) or gantry; each kind's own keys, and none of the other's.
   if (kind && *kind != "boom" && !gantry) {
     m.Error("kind", "unsupported crane kind '" + *kind +
                         "'; a crane is boom (a slewing, luffing boom crane, the default) or "
@@ -1596,6 +1664,55 @@ int Loader::Resolve(const Ref& ref, const std::string& kind, const std::vector<s
   }
   sink_->Add(ref.loc.mark, ref.loc.key, std::move(message));
   return -1;
+}
+
+bool Loader::ResolvePortal(std::size_t i, std::vector<CraneEntry>* cranes,
+                           const std::vector<std::string>& crane_ids) {
+  CraneEntry& c = (*cranes)[i];
+  const Ref& ref = *c.portal;
+  const int k = Resolve(ref, "crane", crane_ids);
+  if (k < 0) return false;
+  const CraneEntry& owner = (*cranes)[static_cast<std::size_t>(k)];
+  const std::string named = "crane '" + owner.id + "' (" + owner.path + ")";
+  const auto fail = [&](const std::string& why) {
+    sink_->Add(ref.loc.mark, ref.loc.key, why);
+    return false;
+  };
+  if (static_cast<std::size_t>(k) == i) {
+    return fail(
+        "a crane's trolley cannot run on its own portal: portal names the gantry crane "
+        "that owns the portal this trolley runs on (leave portal out for a gantry crane "
+        "with its own)");
+  }
+  if (static_cast<std::size_t>(k) > i) {
+    return fail(named +
+                " comes after this crane in the cranes list; the portal's owner must come "
+                "earlier (its travel drive moves the portal, and the trolleys on it after it): "
+                "move it up");
+  }
+  if (!owner.kind_ok) return false;  // its kind is reported there
+  if (owner.crane.kind != CraneKind::kGantry) {
+    return fail(named +
+                " is a boom crane; portal names a gantry crane (kind: gantry), whose portal "
+                "this crane's trolley runs on");
+  }
+  if (owner.portal) {
+    return fail(named + " runs on the portal of crane '" + owner.portal->id +
+                "' itself; name the portal's owner: portal: " + owner.portal->id);
+  }
+  // The owner's rails, vessel, span and initial travel (its errors reported there).
+  if (!owner.ok || (owner.vessel && owner.crane.vessel_index < 0)) return false;
+  c.crane.portal_crane = k;
+  c.crane.X_VC = owner.crane.X_VC;
+  c.crane.vessel_index = owner.crane.vessel_index;
+  c.crane.gantry.span_m = owner.crane.gantry.span_m;
+  c.initial.travel_m = owner.initial.travel_m;
+  c.base_loc = owner.base_loc;
+  if (!c.trolley) return false;
+  const std::size_t before = sink_->count();
+  CheckTrolleyInSpan(*c.trolley, c.crane.gantry.span_m,
+                     "the portal's span (crane '" + owner.id + "''s gantry.span_m)");
+  return sink_->count() == before;
 }
 
 void Loader::CheckCraneAgainstVessel(const CraneEntry& c, const VesselEntry& v) {
@@ -1940,8 +2057,12 @@ std::optional<Model> Loader::Load(const YAML::Node& doc, std::string* descriptio
   for (PayloadEntry& p : payloads) {
     if (p.start) ResolvePayloadStart(&p, vessels, vessel_ids);
   }
+  std::vector<std::string> crane_ids;
+  for (const CraneEntry& c : cranes)
+    crane_ids.push_back(c.id);
   std::map<int, std::vector<const CraneEntry*>> hung_from;  // payload index -> cranes
-  for (CraneEntry& c : cranes) {
+  for (std::size_t i = 0; i < cranes.size(); ++i) {
+    CraneEntry& c = cranes[i];
     const VesselEntry* vessel = nullptr;
     if (c.vessel) {
       c.crane.vessel_index = Resolve(*c.vessel, "vessel", vessel_ids);
@@ -1952,9 +2073,16 @@ std::optional<Model> Loader::Load(const YAML::Node& doc, std::string* descriptio
       c.crane.payload_index = Resolve(*c.payload, "payload", payload_ids);
       if (c.crane.payload_index >= 0) hung_from[c.crane.payload_index].push_back(&c);
     }
+    // A trolley on another crane's portal: on that crane's rails and vessel (checked there).
+    const bool on_portal = c.portal.has_value();
+    if (on_portal) {
+      if (!ResolvePortal(i, &cranes, crane_ids) || !c.ok) continue;
+      if (c.crane.vessel_index >= 0)
+        vessel = &vessels[static_cast<std::size_t>(c.crane.vessel_index)];
+    }
     if (!c.ok) continue;
     if (vessel != nullptr && !vessel->spec) vessel = nullptr;
-    if (vessel != nullptr) CheckCraneAgainstVessel(c, *vessel);
+    if (vessel != nullptr && !on_portal) CheckCraneAgainstVessel(c, *vessel);
     const PayloadEntry* p = c.crane.payload_index >= 0
                                 ? &payloads[static_cast<std::size_t>(c.crane.payload_index)]
                                 : nullptr;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -13,6 +14,7 @@
 #include "liftsim/rt_core/capacity.h"
 #include "liftsim/rt_core/crane_control/load_chart.h"
 #include "liftsim/rt_core/crane_kinematics.h"
+#include "liftsim/rt_core/rigging/rigging_loads.h"
 #include "liftsim/rt_core/step.h"
 #include "liftsim/rt_core/vessel_dynamics.h"
 
@@ -2252,24 +2254,369 @@ TEST(LoaderGantryTest, ABoomCraneHasNoGantryKeys) {
   EXPECT_EQ(Load(kValid).scenario->model.cranes[0].kind, CraneKind::kBoom);
 }
 
+// --- a goliath's second trolley (portal) -------------------------------------------------------
+
+// The goliath of kGantry with its 150 t block on a single wire at 6 m from the block's centre, and
+// a second, lower trolley running under its girder (portal: goliath) holding the block 4 m the
+// other side of it: 40 % of the weight on the upper hoist, 60 % on the lower (the lever rule).
+// The upper hoist point at (5, -6, 48.5) in C, (16, 5, 51.5) in W; the lower one at
+// (5, 4, 43) in C, (6, 5, 46) in W; both wires 20 m and 14.5 m long to z = 31.5.
+const std::string kTwoTrolleysHead = R"(liftsim_scenario: 1
+name: goliath_two_trolleys
+cranes:
+)";
+const std::string kUpperTrolley = R"(  - id: goliath
+    kind: gantry
+    base: {position_m: [10, 0, 3], yaw_deg: 90}
+    gantry:
+      span_m: 60
+      height_m: 50
+      girder: {mass_kg: 400000, width_m: 6, depth_m: 8}
+      legs: {mass_kg: 150000, width_m: 4}
+      trolley: {mass_kg: 60000, size_m: [10, 8, 4], center_m: [0, 0, 2]}
+      hoist_point_m: [0, 0, -1.5]
+    travel: {initial_m: 5, min_m: -100, max_m: 100, max_speed_mps: 0.5, max_accel_mps2: 0.2}
+    trolley: {initial_m: -6, min_m: -25, max_m: 25, max_speed_mps: 0.4, max_accel_mps2: 0.15}
+    hoist: {initial_paid_out_m: 80, min_paid_out_m: 10, max_paid_out_m: 300, max_speed_mps: 0.5, max_accel_mps2: 0.25, falls: 4}
+    wire: {ea_N: 2.6e8}
+    rigging: {attachment_m: [6, 0, 2]}
+    control:
+      load_chart: {radius_m: [0, 25], capacity_kg: [200000, 200000]}
+    payload: block
+)";
+const std::string kLowerTrolley = R"(  - id: goliath_lower
+    kind: gantry
+    portal: goliath
+    gantry:
+      height_m: 46
+      trolley: {mass_kg: 40000, size_m: [8, 6, 3], center_m: [0, 0, -1.5]}
+      hoist_point_m: [0, 0, -3]
+    trolley: {initial_m: 4, min_m: -25, max_m: 25, max_speed_mps: 0.3, max_accel_mps2: 0.1}
+    hoist: {initial_paid_out_m: 58, min_paid_out_m: 10, max_paid_out_m: 200, max_speed_mps: 0.4, max_accel_mps2: 0.2, falls: 4}
+    wire: {ea_N: 2.6e8}
+    rigging: {attachment_m: [-4, 0, 2]}
+    control:
+      load_chart: {radius_m: [0, 25], capacity_kg: [100000, 100000]}
+    payload: block
+)";
+const std::string kTwoTrolleysPayloads = R"(payloads:
+  - id: block
+    shape: {type: box, size_m: [12, 10, 4]}
+    mass_kg: 150000
+)";
+const std::string kTwoTrolleys =
+    kTwoTrolleysHead + kUpperTrolley + kLowerTrolley + kTwoTrolleysPayloads;
+
+TEST(LoaderPortalTest, ASecondTrolleyRunsOnTheFirstCranesPortal) {
+  const LoadResult r = Load(kTwoTrolleys);
+  ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
+  const Model& m = r.scenario->model;  // FinalizeModel passed (CheckSharedPortal)
+  ASSERT_EQ(m.cranes.size(), 2u);
+  const CraneModel& upper = m.cranes[0];
+  const CraneModel& lower = m.cranes[1];
+  EXPECT_EQ(upper.portal_crane, -1);
+  EXPECT_EQ(lower.portal_crane, 0);
+  EXPECT_EQ(lower.kind, CraneKind::kGantry);
+  // Inherited: the rails, the vessel (none), the span and the initial travel.
+  EXPECT_EQ(lower.X_VC.p_AB, upper.X_VC.p_AB);
+  EXPECT_EQ(lower.X_VC.p_AB, Vec3(10.0, 0.0, 3.0));
+  EXPECT_EQ(lower.X_VC.q_AB.coeffs(), upper.X_VC.q_AB.coeffs());
+  EXPECT_EQ(lower.vessel_index, -1);
+  EXPECT_DOUBLE_EQ(lower.gantry.span_m, 60.0);
+  EXPECT_DOUBLE_EQ(m.initial.cranes[1].travel_m, 5.0);
+  // Its own: the trolley's height, body and hoist point, its trolley drive; the portal's masses
+  // and the travel drive are the owner's (this one's travel limits left default).
+  EXPECT_DOUBLE_EQ(lower.gantry.height_m, 46.0);
+  EXPECT_EQ(lower.gantry.girder_mass_kg, 0.0);
+  EXPECT_EQ(lower.gantry.leg_mass_kg, 0.0);
+  EXPECT_DOUBLE_EQ(lower.gantry.trolley.mass_kg, 40000.0);
+  EXPECT_EQ(lower.gantry.p_hoist_m, Vec3(0.0, 0.0, -3.0));
+  EXPECT_EQ(lower.travel.max_speed, DriveLimits{}.max_speed);
+  EXPECT_EQ(lower.travel.min, DriveLimits{}.min);
+  EXPECT_EQ(lower.travel.max, DriveLimits{}.max);
+  EXPECT_DOUBLE_EQ(lower.trolley.min, -25.0);
+  EXPECT_DOUBLE_EQ(lower.trolley.max_speed, 0.3);
+  EXPECT_DOUBLE_EQ(m.initial.cranes[1].trolley_m, 4.0);
+  EXPECT_EQ(lower.tree.num_dofs, 2);
+  EXPECT_NEAR(lower.reference_inertia.mass, 40e3, 1e-6);
+  EXPECT_EQ(upper.payload_index, 0);
+  EXPECT_EQ(lower.payload_index, 0);
+  // The hoist points where the comment says.
+  const State s = MakeInitialState(m);
+  EXPECT_DOUBLE_EQ(s.cranes[1].travel.position, 5.0);
+  const Vec3 p_WT0 = upper.X_VC * HoistTipInBase(upper, s.cranes[0]).p_CT;
+  const Vec3 p_WT1 = lower.X_VC * HoistTipInBase(lower, s.cranes[1]).p_CT;
+  EXPECT_NEAR((p_WT0 - Vec3(16.0, 5.0, 51.5)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((p_WT1 - Vec3(6.0, 5.0, 46.0)).norm(), 0.0, 1e-9);
+  // The block hangs level between them, its centre 10 m along the rails from x = 16 by 6 : 4.
+  const Vec3 p_WL = s.payloads[0].X_WL.p_AB;
+  EXPECT_NEAR(p_WL.x(), 10.0, 0.05);
+  EXPECT_NEAR(p_WL.y(), 5.0, 0.05);
+  EXPECT_NEAR(p_WL.z(), 31.5 - 2.0, 0.1);
+}
+
+TEST(LoaderPortalTest, TheTwoHoistsShareTheBlockByTheLeverRuleAndOneDriveTravelsBoth) {
+  const LoadResult r = Load(kTwoTrolleys);
+  ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
+  const Model& m = r.scenario->model;
+  State s = MakeInitialState(m);
+  Workspace ws = MakeWorkspace(m);
+  Outputs out;
+  Inputs in;
+  for (int i = 0; i < 1000; ++i)
+    Step(m, in, &s, &out, &ws);
+  // T_upper 6 m = T_lower 4 m about the block's centre of gravity, T_upper + T_lower = W.
+  const double W = 150e3 * m.gravity_mps2;
+  std::printf("hook loads: upper %.5e N (lever rule %.5e), lower %.5e N (%.5e)\n",
+              out.cranes[0].hook_load_N, 0.4 * W, out.cranes[1].hook_load_N, 0.6 * W);
+  EXPECT_NEAR(out.cranes[0].hook_load_N / (0.4 * W), 1.0, 2e-3);
+  EXPECT_NEAR(out.cranes[1].hook_load_N / (0.6 * W), 1.0, 2e-3);
+  // The owner's travel drive moves both trolleys; the lower one's travel command is unused.
+  in.cranes[0].travel = 1.0;
+  in.cranes[1].travel = -1.0;
+  for (int i = 0; i < 2000; ++i)
+    Step(m, in, &s, &out, &ws);
+  EXPECT_NEAR(out.cranes[0].travel_m, 5.0 + 0.4, 1e-3);
+  EXPECT_EQ(out.cranes[1].travel_m, out.cranes[0].travel_m);
+  EXPECT_EQ(out.cranes[1].travel_force_N, 0.0);
+}
+
+TEST(LoaderPortalTest, OnAVesselTheSecondTrolleyIsCheckedWithTheOwnersRailsAndMass) {
+  // The 16 m gantry on the barge of AGantryOnAVesselIsCheckedAgainstItsDeckAndMass (rails at
+  // (-30, 0, 3) in V, travel 25: above (-5, 0) in V), and a lower trolley under its girder with
+  // its own 1 t box (clear of box1): its hoist point at (25, 5, 15 - 1 = 14) in C, (-5, 5, 17)
+  // in V.
+  std::string text = Replace(Replace(kValid, R"(    boom_foot_m: [1, 0, 2]
+    boom_length_m: 20
+    slew: {initial_deg: -90, max_speed_degps: 5, max_accel_degps2: 4}
+    luff: {initial_deg: 45, min_deg: 10, max_deg: 80, max_speed_degps: 2, max_accel_degps2: 1}
+)",
+                                     R"(    kind: gantry
+    gantry: {span_m: 16, height_m: 20, hoist_point_m: [0, 0, -1]}
+    travel: {initial_m: 25, min_m: 0, max_m: 50, max_speed_mps: 0.3, max_accel_mps2: 0.1}
+    trolley: {initial_m: 0, min_m: -7, max_m: 7, max_speed_mps: 0.3, max_accel_mps2: 0.1}
+)"),
+                             "base: {position_m: [-30, -5, 3]}", "base: {position_m: [-30, 0, 3]}");
+  text = Replace(text, "payloads:\n", R"(  - id: lower
+    kind: gantry
+    portal: main
+    gantry:
+      height_m: 15
+      trolley: {mass_kg: 2000, size_m: [2, 2, 1], center_m: [0, 0, -0.5]}
+      hoist_point_m: [0, 0, -1]
+    trolley: {initial_m: 5, min_m: -7, max_m: 7, max_speed_mps: 0.3, max_accel_mps2: 0.1}
+    hoist: {initial_paid_out_m: 5, min_paid_out_m: 1, max_paid_out_m: 50, max_speed_mps: 0.5, max_accel_mps2: 0.25}
+    wire: {ea_N: 1.0e8}
+    payload: box2
+payloads:
+)");
+  text += R"(  - id: box2
+    shape: {type: box, size_m: [2, 2, 2]}
+    mass_kg: 1000
+)";
+  LoadResult r = Load(text);
+  ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
+  EXPECT_EQ(r.scenario->model.cranes[1].vessel_index, 0);
+  EXPECT_EQ(r.scenario->model.cranes[1].portal_crane, 0);
+  EXPECT_EQ(r.scenario->model.cranes[1].X_VC.p_AB, Vec3(-30.0, 0.0, 3.0));
+  // The deck check from its hoist point: on 13 m of wire box2's bottom is at 17 - 13 - 2 = 2 m,
+  // below the deck (z = 3 in V).
+  r = Load(Replace(text, "initial_paid_out_m: 5,", "initial_paid_out_m: 13,"));
+  const ScenarioError* e = Find(r, "cranes[1].hoist.initial_paid_out_m");
+  ASSERT_NE(e, nullptr);
+  EXPECT_THAT(e->message, HasSubstr("payload 'box2' would start inside the hull of vessel "
+                                    "'barge': it hangs over the deck with its bottom at z = 2 m"));
+  EXPECT_EQ(r.errors.size(), 1u) << FormatErrors(r.errors);
+  // Resting on the deck below its hoist point, the rope just taut: 17 - (3 + 2) = 12 m.
+  std::string resting = Replace(text, "initial_paid_out_m: 5, ", "");
+  resting += "    initial: {on: barge, position_m: [-5, 5]}\n";
+  r = Load(resting);
+  ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
+  r = Load(Replace(resting,
+                   "max_paid_out_m: 50, max_speed_mps: 0.5, max_accel_mps2: 0.25}\n    "
+                   "wire: {ea_N: 1.0e8}\n    payload: box2",
+                   "max_paid_out_m: 10, max_speed_mps: 0.5, max_accel_mps2: 0.25}\n    "
+                   "wire: {ea_N: 1.0e8}\n    payload: box2"));
+  e = Find(r, "cranes[1].hoist.initial_paid_out_m");
+  ASSERT_NE(e, nullptr);
+  EXPECT_THAT(e->message, HasSubstr("1 fall(s) x 12 m from the trolley's hoist point = 12 m"));
+  EXPECT_EQ(r.errors.size(), 1u) << FormatErrors(r.errors);
+  // Its trolley counts in the vessel's weight with the owner's portal: 8100 t + 200 t > 8200 t,
+  // reported at the last crane on the vessel with masses.
+  const std::string heavy = Replace(Replace(text, "span_m: 16,",
+                                            "span_m: 16, girder: {mass_kg: 8.1e6, width_m: 2, "
+                                            "depth_m: 2},"),
+                                    "trolley: {mass_kg: 2000,", "trolley: {mass_kg: 2.0e5,");
+  r = Load(heavy);
+  e = Find(r, "cranes[1].gantry");
+  ASSERT_NE(e, nullptr);
+  EXPECT_EQ(e->line, LineOf(heavy, "    gantry:\n      height_m: 15"));
+  EXPECT_THAT(e->message, HasSubstr("weigh 8300 t in all"));
+  EXPECT_EQ(r.errors.size(), 1u) << FormatErrors(r.errors);
+}
+
+TEST(LoaderPortalTest, PortalErrorsNameTheKeyLineAndWhy) {
+  struct Case {
+    std::string text;
+    const char* key;
+    const char* line_text;  // the error is on the line holding this
+    const char* message;
+  };
+  const std::string head = kTwoTrolleysHead;
+  const std::string payloads = kTwoTrolleysPayloads;
+  const auto lower = [&](const std::string& from, const std::string& to) {
+    return head + kUpperTrolley + Replace(kLowerTrolley, from, to) + payloads;
+  };
+  const std::string boom_crane = R"(  - id: quay_crane
+    base: {position_m: [-40, 0, 3]}
+    boom_foot_m: [1, 0, 2]
+    boom_length_m: 20
+    slew: {initial_deg: 0, max_speed_degps: 5, max_accel_degps2: 4}
+    luff: {initial_deg: 45, min_deg: 10, max_deg: 80, max_speed_degps: 2, max_accel_degps2: 1}
+    hoist: {initial_paid_out_m: 10, min_paid_out_m: 1, max_paid_out_m: 50, max_speed_mps: 0.5, max_accel_mps2: 0.25}
+    wire: {ea_N: 1.0e8}
+)";
+  // A third trolley on the second one's "portal", with no payload.
+  std::string third = Replace(kLowerTrolley, "id: goliath_lower", "id: goliath_third");
+  third = Replace(third, "portal: goliath", "portal: goliath_lower");
+  third = Replace(third, "    rigging: {attachment_m: [-4, 0, 2]}\n", "");
+  third = Replace(third, "    payload: block\n", "");
+  const Case cases[] = {
+      // The reference.
+      {lower("portal: goliath", "portal: goliat"), "cranes[1].portal", "portal: goliat",
+       "no crane has the id 'goliat'; did you mean 'goliath'?"},
+      {lower("portal: goliath", "portal: \"\""), "cranes[1].portal", "portal: \"\"",
+       "must not be empty"},
+      {lower("portal: goliath", "portal: [goliath]"), "cranes[1].portal", "portal: [goliath]",
+       "expected a string"},
+      {lower("portal: goliath", "portal: block"), "cranes[1].portal", "portal: block",
+       "no crane has the id 'block' ('block' is the id of payload payloads[0])"},
+      {lower("portal: goliath", "portal: goliath_lower"), "cranes[1].portal",
+       "portal: goliath_lower", "a crane's trolley cannot run on its own portal"},
+      {head + kLowerTrolley + kUpperTrolley + payloads, "cranes[0].portal", "portal: goliath",
+       "crane 'goliath' (cranes[1]) comes after this crane in the cranes list; the portal's "
+       "owner must come earlier"},
+      {head + boom_crane + kUpperTrolley +
+           Replace(kLowerTrolley, "portal: goliath", "portal: quay_crane") + payloads,
+       "cranes[2].portal", "portal: quay_crane",
+       "crane 'quay_crane' (cranes[0]) is a boom crane; portal names a gantry crane (kind: "
+       "gantry)"},
+      {head + kUpperTrolley + kLowerTrolley + third + payloads, "cranes[2].portal",
+       "portal: goliath_lower",
+       "crane 'goliath_lower' (cranes[1]) runs on the portal of crane 'goliath' itself; name the "
+       "portal's owner: portal: goliath"},
+      // What the portal's owner has, and this crane must not.
+      {lower("    gantry:\n", "    base: {position_m: [10, 0, 3], yaw_deg: 90}\n    gantry:\n"),
+       "cranes[1].base", "base: {position_m: [10, 0, 3], yaw_deg: 90}\n    gantry:\n      height",
+       "this crane's trolley runs on the portal of crane 'goliath' (portal: goliath): the "
+       "portal's rails (base) and vessel are that crane's (inherited); remove base"},
+      {lower("    gantry:\n", "    vessel: barge\n    gantry:\n"), "cranes[1].vessel",
+       "vessel: barge",
+       "the portal's rails (base) and vessel are that crane's (inherited); "
+       "remove vessel"},
+      {lower("    trolley: {initial_m: 4,",
+             "    travel: {initial_m: 5, min_m: -100, max_m: 100, max_speed_mps: 0.5, "
+             "max_accel_mps2: 0.2}\n    trolley: {initial_m: 4,"),
+       "cranes[1].travel",
+       "travel: {initial_m: 5, min_m: -100, max_m: 100, max_speed_mps: 0.5, "
+       "max_accel_mps2: 0.2}\n    trolley: {initial_m: 4",
+       "the portal's travel drive (and initial travel) is that crane's, and moves both "
+       "trolleys; remove travel"},
+      {lower("      height_m: 46\n", "      span_m: 60\n      height_m: 46\n"),
+       "cranes[1].gantry.span_m", "span_m: 60\n      height_m: 46",
+       "the span is that crane's gantry.span_m (inherited); remove span_m"},
+      {lower("      height_m: 46\n",
+             "      height_m: 46\n      girder: {mass_kg: 0, width_m: 6, depth_m: 8}\n"),
+       "cranes[1].gantry.girder", "girder: {mass_kg: 0",
+       "the portal's girder and legs, and their masses, are that crane's (its gantry.girder); "
+       "remove girder"},
+      {lower("      height_m: 46\n",
+             "      height_m: 46\n      legs: {mass_kg: 1000, width_m: 4}\n"),
+       "cranes[1].gantry.legs", "legs: {mass_kg: 1000",
+       "are that crane's (its gantry.legs); remove legs"},
+      // The trolley within the owner's span.
+      {lower("min_m: -25, max_m: 25, max_speed_mps: 0.3",
+             "min_m: -35, max_m: 25, max_speed_mps: 0.3"),
+       "cranes[1].trolley.min_m", "min_m: -35",
+       "the trolley runs on the girder between the legs: |min_m| must be at most the portal's "
+       "span (crane 'goliath''s gantry.span_m) / 2 = 30 m (got -35)"},
+      // Only a gantry crane runs on a portal.
+      {Replace(kValid, "    vessel: barge\n", "    vessel: barge\n    portal: goliath\n"),
+       "cranes[0].portal", "portal: goliath",
+       "portal (the gantry crane whose portal this crane's trolley runs on) is only for a gantry "
+       "crane (kind: gantry); this crane is a boom crane"},
+  };
+  for (const Case& c : cases) {
+    const LoadResult r = Load(c.text);
+    EXPECT_FALSE(r.ok()) << c.key;
+    const ScenarioError* e = Find(r, c.key);
+    if (e == nullptr) continue;
+    EXPECT_EQ(e->file, "test.yaml");
+    EXPECT_EQ(e->line, LineOf(c.text, c.line_text)) << c.key;
+    EXPECT_THAT(e->message, HasSubstr(c.message)) << c.key;
+    EXPECT_EQ(r.errors.size(), 1u) << c.key << "\n" << FormatErrors(r.errors);
+  }
+}
+
 TEST(LoaderGantryTest, TheShippedShipyardLiftLoads) {
   const LoadResult r = LoadScenarioFile(ScenarioPath("shipyard_gantry_lift.yaml"));
   ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
   const Model& m = r.scenario->model;
   EXPECT_EQ(m.name, "shipyard_gantry_lift");
   EXPECT_TRUE(m.vessels.empty());
-  ASSERT_EQ(m.cranes.size(), 1u);
+  ASSERT_EQ(m.cranes.size(), 2u);
   const CraneModel& c = m.cranes[0];
   EXPECT_EQ(c.kind, CraneKind::kGantry);
   EXPECT_EQ(c.vessel_index, -1);
+  EXPECT_EQ(c.portal_crane, -1);
   EXPECT_DOUBLE_EQ(c.gantry.span_m, 60.0);
   EXPECT_DOUBLE_EQ(c.gantry.height_m, 50.0);
   EXPECT_GE(c.rigging.wire.n_falls, 4);
   EXPECT_TRUE(c.rigging.has_hook);
-  EXPECT_EQ(c.rigging.num_slings, 4);
+  EXPECT_EQ(c.rigging.num_slings, 2);
   ASSERT_EQ(m.payloads.size(), 1u);
   EXPECT_DOUBLE_EQ(m.payloads[0].mass_kg, 150000.0);
   EXPECT_NEAR(c.reference_inertia.mass, 400e3 + 2 * 150e3 + 60e3, 1e-6);
+  // The lower trolley on the goliath's portal, holding the same block.
+  const CraneModel& lower = m.cranes[1];
+  EXPECT_EQ(lower.kind, CraneKind::kGantry);
+  EXPECT_EQ(lower.portal_crane, 0);
+  EXPECT_EQ(lower.X_VC.p_AB, c.X_VC.p_AB);
+  EXPECT_DOUBLE_EQ(lower.gantry.span_m, 60.0);
+  EXPECT_LT(lower.gantry.height_m, c.gantry.height_m);
+  EXPECT_EQ(lower.payload_index, 0);
+  EXPECT_EQ(lower.rigging.num_slings, 2);
+  EXPECT_NEAR(lower.reference_inertia.mass, 40e3, 1e-6);
+  // The lift points 2 m and 4 m from the block's centre of gravity: 2/3 and 1/3 of the block
+  // on the two hoists at rest (the lever rule, with the hooks' horizontal distances from it as
+  // the block hangs, the ropes' and slings' stretch tilting it a little); each hook load also
+  // carries its hook block and the lumped share of its rope (HookMass).
+  const State s = MakeInitialState(m);
+  const double g = m.gravity_mps2;
+  Workspace ws = MakeWorkspace(m);
+  Outputs out;
+  State run = s;
+  Step(m, Inputs{}, &run, &out, &ws);
+  double share_kg[2], arm_m[2];
+  for (int i = 0; i < 2; ++i) {
+    const CraneModel& k = m.cranes[static_cast<std::size_t>(i)];
+    const Vec3 p_WT = k.X_VC * HoistTipInBase(k, run.cranes[i]).p_CT;
+    const Vec3 p_WH = run.cranes[i].rigging.hook.p_WH;
+    share_kg[i] =
+        out.cranes[i].hook_load_N / g - rigging::HookMass(k.rigging, (p_WH - p_WT).norm());
+    arm_m[i] = std::abs(p_WH.y() - run.payloads[0].X_WL.p_AB.y());
+  }
+  const double lever0 = 150e3 * arm_m[1] / (arm_m[0] + arm_m[1]);
+  std::printf(
+      "shipyard: hook loads %.4e N, %.4e N; block shares %.1f kg, %.1f kg (lever rule "
+      "%.1f kg, %.1f kg; arms %.4f m, %.4f m)\n",
+      out.cranes[0].hook_load_N, out.cranes[1].hook_load_N, share_kg[0], share_kg[1], lever0,
+      150e3 - lever0, arm_m[0], arm_m[1]);
+  EXPECT_NEAR(share_kg[0] + share_kg[1], 150e3, 0.001 * 150e3);
+  EXPECT_NEAR(share_kg[0] / lever0, 1.0, 1e-3);
+  EXPECT_NEAR(share_kg[0], 100e3, 0.01 * 100e3);
+  // Clear of the quay (z = 3 m): the block's bottom 2.8 m above it.
+  EXPECT_NEAR(s.payloads[0].X_WL.p_AB.z() - 2.0 - 3.0, 2.8, 0.1);
 }
 
 }  // namespace
