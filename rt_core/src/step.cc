@@ -647,10 +647,20 @@ Workspace MakeWorkspace(const Model& model) {
   InitWaveWorkspace(model.sea, model.dt_s, &ws.waves);
   for (contact::ContactBody& b : ws.contact_bodies)
     b = contact::ContactBody{};
-  // (Eigen's vectors are not zeroed by value-initialisation.)
+  // (Eigen's vectors are not zeroed by value-initialisation: the scratch starts at zero, so that
+  // nothing of it, even read by mistake before it is written, depends on the heap.)
   ws.contact_result.dV_W.fill(Vec6::Zero());
   ws.contact_result.dX_W.fill(Vec6::Zero());
   ws.contact_result.wrench_W.fill(Vec6::Zero());
+  ws.contact_result.impulse_W.fill(Vec3::Zero());
+  ws.q_WB.fill(Quat::Identity());
+  for (auto* a : {&ws.v_WT_W, &ws.force_L_W, &ws.torque_L_L, &ws.a_WL_W, &ws.alpha_WL_L})
+    a->fill(Vec3::Zero());
+  for (auto* a : {&ws.wrench_V, &ws.excitation_V, &ws.radiation_V, &ws.a_WV_V})
+    a->fill(Vec6::Zero());
+  ws.payload_mass_L.fill(Mat6::Zero());
+  for (crane::CraneData& d : ws.crane_data)
+    d.IA.fill(Mat6::Zero());
   if (!model.contacts.pairs.empty()) {
     std::string error;
     ws.collision_world = contact::CollisionWorld::Create(model.contacts, &error);
