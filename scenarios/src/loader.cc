@@ -67,6 +67,11 @@ constexpr int kMaxFalls = 16;
 constexpr double kDefaultRestitution = ContactMaterial{}.restitution;  // contacts
 constexpr double kDefaultFriction = ContactMaterial{}.friction;
 constexpr double kMaxFriction = 2.0;
+constexpr std::size_t kMaxGroundBoxes = 16;  // contacts.ground (each pairs with every payload)
+constexpr double kMaxGround_m = 1e4;         // |centre| and size of a ground box
+// A resting payload's bottom within this of the top it rests on (the contact solver's slop is
+// 0.5 mm: a larger gap drops the payload, a deeper overlap is pushed out, neither at rest).
+constexpr double kRestTolerance_m = 1e-3;
 
 std::string Fmt(double v) {
   return FormatNumber(v);
@@ -291,12 +296,13 @@ struct VesselEntry {
 
 // payloads[j].initial: a resting start.
 struct PayloadStart {
-  std::optional<Ref> vessel;  // `on: <vessel id>`; none for `on: world`
+  std::optional<Ref> on;  // `on: <vessel id>` or `on: <ground box id>`; none for `on: world`
   double x_m = 0.0;
   double y_m = 0.0;
   std::optional<double> z_m;  // on a vessel: default on the deck
   double yaw_rad = 0.0;
   Loc position_loc;
+  bool read_ok = false;  // the mapping had no errors (else its pose is not checked further)
 };
 
 struct PayloadEntry {
@@ -309,6 +315,7 @@ struct PayloadEntry {
   std::optional<PayloadStart> start;
   // Resolved in Load: the resting pose (in V of vessel_index, or in W).
   int vessel_index = -1;
+  int ground_index = -1;  // `on: <ground box id>`: the box it rests on (pose in W)
   RigidTransform X_PL;
   bool start_ok = false;
 };
@@ -408,13 +415,68 @@ struct CraneEntry {
   Loc structure_loc;
 };
 
+// contacts.ground[g]: a fixed box of the world (a quay, a yard's ground, a dock wall).
+struct GroundEntry {
+  std::string id;
+  std::string path;  // "contacts.ground[0]"
+  bool ok = false;
+  GroundBox box;  // the centre and yaw about z (X_WS), and the edge lengths
+  double yaw_rad = 0.0;
+};
+
 // Top-level `contacts`.
 struct ContactsEntry {
   bool enabled = true;
   double restitution = kDefaultRestitution;
   double friction = kDefaultFriction;
   bool seabed = true;
+  std::vector<GroundEntry> ground;
+  Loc ground_loc;  // the `ground` key
 };
+
+// The top of a ground box (z in W).
+double GroundTop(const GroundEntry& g) {
+  return g.box.X_WS.p_AB.z() + g.box.size_m.z() / 2;
+}
+
+// The point (x, y) of W in a ground box's axes, from its centre.
+Eigen::Vector2d InGroundAxes(const GroundEntry& g, double x, double y) {
+  const double dx = x - g.box.X_WS.p_AB.x();
+  const double dy = y - g.box.X_WS.p_AB.y();
+  const double c = std::cos(g.yaw_rad);
+  const double s = std::sin(g.yaw_rad);
+  return {c * dx + s * dy, -s * dx + c * dy};
+}
+
+// Whether the point (x, y) of W lies on the ground box's top face (seen from above).
+bool OverGroundTop(const GroundEntry& g, double x, double y) {
+  const Eigen::Vector2d q = InGroundAxes(g, x, y);
+  return std::abs(q.x()) <= g.box.size_m.x() / 2 && std::abs(q.y()) <= g.box.size_m.y() / 2;
+}
+
+// How deep two boxes turned about z only overlap: the least distance that separates them (<= 0
+// when they are apart). Their separating axes are z and the four edge normals in the x-y plane.
+double OverlapDepth(const Vec3& p_a, double yaw_a, const Vec3& size_a, const Vec3& p_b,
+                    double yaw_b, const Vec3& size_b) {
+  const Vec3 d = p_a - p_b;
+  double depth = (size_a.z() + size_b.z()) / 2 - std::abs(d.z());
+  const Eigen::Vector2d ua(std::cos(yaw_a), std::sin(yaw_a));
+  const Eigen::Vector2d va(-ua.y(), ua.x());
+  const Eigen::Vector2d ub(std::cos(yaw_b), std::sin(yaw_b));
+  const Eigen::Vector2d vb(-ub.y(), ub.x());
+  for (const Eigen::Vector2d& n : {ua, va, ub, vb}) {
+    const double ra = size_a.x() / 2 * std::abs(n.dot(ua)) + size_a.y() / 2 * std::abs(n.dot(va));
+    const double rb = size_b.x() / 2 * std::abs(n.dot(ub)) + size_b.y() / 2 * std::abs(n.dot(vb));
+    depth = std::min(depth, ra + rb - std::abs(n.dot(d.head<2>())));
+  }
+  return depth;
+}
+
+// The yaw of a pose turned about z only (a resting payload, level).
+double YawOf(const RigidTransform& X) {
+  const Mat3 R = X.rotation();
+  return std::atan2(R(1, 0), R(0, 0));
+}
 
 class Loader {
  public:
@@ -463,11 +525,24 @@ class Loader {
   void ReadControl(const MapReader& crane, const std::optional<Hoist>& hoist,
                    crane_control::CraneControlModel* control);
   ContactsEntry ReadContacts(const MapReader& top);
+  GroundEntry ReadGround(const YAML::Node& node, const std::string& path, const YAML::Mark& where);
   // The crane's rigging to its payload p (p.ok): the single wire's point or the hook and slings.
   void BuildRigging(CraneEntry* c, const PayloadEntry& p);
-  // The resting pose of payload p on its vessel (resolved) or on the world.
+  // The resting pose of payload p on its vessel (resolved), on a ground box or on the world
+  // (on a ground box's top or the seabed), clear of the ground boxes.
   void ResolvePayloadStart(PayloadEntry* p, const std::vector<VesselEntry>& vessels,
                            const std::vector<std::string>& vessel_ids);
+  // `initial.on`: a vessel (*vessel_index) or a ground box (*ground_index); false after
+  // reporting (or when the one named is erroneous, reported there).
+  bool ResolveOn(const Ref& on, const std::vector<std::string>& vessel_ids, int* vessel_index,
+                 int* ground_index);
+  // A payload resting in W (on: world) must sit on the top of a ground box under its centre of
+  // gravity, or on the seabed; false after reporting.
+  bool CheckSupported(const PayloadEntry& p, const Vec3& p_WL);
+  // The payload's box at X_WL must not overlap a ground box by more than kRestTolerance_m;
+  // false after reporting.
+  bool CheckClearOfGround(const PayloadEntry& p, const RigidTransform& X_WL,
+                          const std::string& where);
   // A crane rigged to a resting payload, its paid-out length left "just taut": the rope's
   // length must lie within the hook limits.
   void CheckJustTaut(const CraneEntry& c, const PayloadEntry& p,
@@ -497,6 +572,11 @@ class Loader {
   double gravity_mps2_ = 9.80665;
   double water_depth_m_ = std::numeric_limits<double>::infinity();
   std::vector<IdUse> ids_;
+  // From contacts (read before the payloads' starts are resolved): the ground boxes (those read
+  // without error; none with contacts off) and whether the seabed is a contact shape.
+  std::vector<GroundEntry> ground_;
+  bool contacts_on_ = true;
+  bool seabed_shape_ = false;
 };
 
 std::optional<std::string> Loader::ReadId(const MapReader& m, const std::string& kind) {
@@ -897,13 +977,15 @@ PayloadEntry Loader::ReadPayload(const YAML::Node& node, const std::string& path
     out.size_m = *size;
     out.p_LA = attachment.value_or(Vec3(0.0, 0.0, size->z() / 2));
   }
-  // A resting start: on a vessel's deck (pose in V) or on the world (pose in W).
+  // A resting start: on a vessel's deck (pose in V), on a ground box (pose in W) or on the world
+  // (pose in W).
   if (const auto init = m.Map("initial", Need::kOptional, {"on", "position_m", "yaw_deg"})) {
     PayloadStart start;
+    const std::size_t initial_before = sink_->count();
     const auto on = init->String("on", Need::kRequired);
-    if (on && on->empty()) init->Error("on", "must be a vessel id or 'world'");
+    if (on && on->empty()) init->Error("on", "must be a vessel id, a ground box id or 'world'");
     const bool world = on && *on == "world";
-    if (on && !on->empty() && !world) start.vessel = Ref{*on, LocOf(*init, "on")};
+    if (on && !on->empty() && !world) start.on = Ref{*on, LocOf(*init, "on")};
     if (const auto p = Numbers2Or3(*init, "position_m", Need::kRequired)) {
       start.x_m = (*p)[0];
       start.y_m = (*p)[1];
@@ -917,6 +999,7 @@ PayloadEntry Loader::ReadPayload(const YAML::Node& node, const std::string& path
                         .value_or(0.0) *
                     kRadPerDeg;
     start.position_loc = LocOf(*init, "position_m");
+    start.read_ok = sink_->count() == initial_before;
     out.start = start;
   }
   out.ok = sink_->count() == before;
@@ -1633,7 +1716,7 @@ void Loader::CheckUniqueIds() {
     sink_->Add(use.mark, use.path + ".id",
                "duplicate id '" + use.id + "': already used by " + it->second->kind + " " +
                    it->second->path + " (line " + std::to_string(it->second->mark.line + 1) +
-                   "); ids are unique across vessels, cranes and payloads");
+                   "); ids are unique across vessels, cranes, payloads and ground boxes");
   }
 }
 
@@ -1763,8 +1846,27 @@ void Loader::CheckCraneAgainstPayload(const CraneEntry& c, const PayloadEntry& p
     sink_->Add(c.paid_out_loc.mark, c.paid_out_loc.key, std::move(message));
     return;
   }
-  if (vessel == nullptr) return;
   const Vec3 p_VA = InitialTip_V(c) - Vec3(0.0, 0.0, hang);
+  // Not inside a ground box: hanging over its top, the payload's bottom must be above it.
+  const Vec3 p_WA = vessel != nullptr ? StationPose(*vessel) * p_VA : p_VA;
+  const double bottom_W = p_WA.z() - apex.z() - p.size_m.z() / 2;
+  for (const GroundEntry& g : ground_) {
+    const double top = GroundTop(g);
+    const double ground_bottom = g.box.X_WS.p_AB.z() - g.box.size_m.z() / 2;
+    if (!OverGroundTop(g, p_WA.x(), p_WA.y()) || bottom_W >= top - kRestTolerance_m ||
+        bottom_W + p.size_m.z() <= ground_bottom) {
+      continue;
+    }
+    sink_->Add(c.paid_out_loc.mark, c.paid_out_loc.key,
+               "payload '" + p.id + "' would start inside ground box '" + g.id +
+                   "': it hangs over it with its bottom at z = " + Approx(bottom_W) +
+                   " m in W, below its top at z = " + Fmt(top) + " m; pay out at most " +
+                   Approx(paid_out - falls * (top - bottom_W)) +
+                   " m, or rest it on the box (payloads[j].initial: {on: " + g.id +
+                   ", position_m: [x, y]})");
+    return;
+  }
+  if (vessel == nullptr) return;
   const double bottom_z = p_VA.z() - apex.z() - p.size_m.z() / 2;
   const BoxHull& hull = vessel->spec->hull;
   const double deck_z = hull.depth_m - hull.draft_m;
@@ -1818,14 +1920,137 @@ void Loader::BuildRigging(CraneEntry* c, const PayloadEntry& p) {
   }
 }
 
+bool Loader::ResolveOn(const Ref& on, const std::vector<std::string>& vessel_ids, int* vessel_index,
+                       int* ground_index) {
+  *vessel_index = -1;
+  *ground_index = -1;
+  std::vector<std::string> ground_ids;
+  for (const GroundEntry& g : ground_)
+    ground_ids.push_back(g.id);
+  // Ids are unique across vessels and ground boxes (a clash is reported by CheckUniqueIds).
+  if (const auto it = std::find(vessel_ids.begin(), vessel_ids.end(), on.id);
+      it != vessel_ids.end()) {
+    *vessel_index = static_cast<int>(it - vessel_ids.begin());
+    return true;
+  }
+  if (const auto it = std::find(ground_ids.begin(), ground_ids.end(), on.id);
+      it != ground_ids.end()) {
+    *ground_index = static_cast<int>(it - ground_ids.begin());
+    return true;
+  }
+  for (const IdUse& use : ids_) {  // defined but erroneous (or contacts off): reported there
+    if (use.id == on.id && (use.kind == "vessel" || use.kind == "ground box")) return false;
+  }
+  std::vector<std::string> known;
+  const std::vector<std::string>* lists[] = {&vessel_ids, &ground_ids};
+  for (const std::vector<std::string>* ids : lists) {
+    std::copy_if(ids->begin(), ids->end(), std::back_inserter(known),
+                 [](const std::string& id) { return !id.empty(); });
+  }
+  std::string message = "no vessel or ground box (contacts.ground) has the id '" + on.id + "'";
+  const auto other =
+      std::find_if(ids_.begin(), ids_.end(), [&](const IdUse& use) { return use.id == on.id; });
+  if (other != ids_.end()) {
+    message += " ('" + on.id + "' is the id of " + other->kind + " " + other->path + ")";
+  } else if (known.empty()) {
+    message += " (the scenario defines no vessels and no ground boxes)";
+  } else if (const std::string near = ClosestMatch(on.id, known); !near.empty()) {
+    message += "; did you mean '" + near + "'?";
+  } else {
+    message += " (vessels and ground boxes:";
+    for (const std::string& id : known)
+      message += " " + id;
+    message += ")";
+  }
+  sink_->Add(on.loc.mark, on.loc.key, std::move(message));
+  return false;
+}
+
+bool Loader::CheckSupported(const PayloadEntry& p, const Vec3& p_WL) {
+  const Loc& at = p.start->position_loc;
+  const double half = p.size_m.z() / 2;
+  const double bottom = p_WL.z() - half;
+  const std::string where = "x = " + Fmt(p_WL.x()) + " m, y = " + Fmt(p_WL.y()) + " m";
+  if (!contacts_on_) {
+    sink_->Add(at.mark, at.key,
+               "payload '" + p.id +
+                   "' rests in W, but contacts are off (contacts.enabled: false): nothing would "
+                   "hold it; turn contacts on and rest it on a ground box (contacts.ground) or "
+                   "the seabed, or let it hang (no initial)");
+    return false;
+  }
+  // The supports under its centre of gravity: ground box tops and the seabed.
+  double below_z = -std::numeric_limits<double>::infinity();  // the highest top under its bottom
+  std::string below;
+  for (const GroundEntry& g : ground_) {
+    if (!OverGroundTop(g, p_WL.x(), p_WL.y())) continue;
+    const double top = GroundTop(g);
+    if (std::abs(bottom - top) <= kRestTolerance_m) return true;
+    if (top < bottom && top > below_z) {
+      below_z = top;
+      below = "the top of ground box '" + g.id + "' (z = " + Fmt(top) + " m)";
+    }
+  }
+  if (seabed_shape_) {
+    const double top = -water_depth_m_;
+    if (std::abs(bottom - top) <= kRestTolerance_m) return true;
+    if (bottom < top) {
+      sink_->Add(at.mark, at.key,
+                 "payload '" + p.id + "' would start in the seabed: its bottom at z = " +
+                     Approx(bottom) + " m in W is below the seabed at z = " + Fmt(top) +
+                     " m (environment.water_depth_m); on the seabed its centre is at z = " +
+                     Approx(top + half));
+      return false;
+    }
+    if (top > below_z) {
+      below_z = top;
+      below = "the seabed (z = " + Fmt(top) + " m)";
+    }
+  }
+  std::string message = "payload '" + p.id + "' rests on nothing at " + where +
+                        ": its bottom at z = " + Approx(bottom) + " m in W ";
+  if (below.empty()) {
+    message += "has no ground box's top under it (contacts.ground) and no seabed";
+  } else {
+    message += "is " + Approx(bottom - below_z) + " m above " + below + ", more than the " +
+               Fmt(kRestTolerance_m * 1e3) + " mm a resting payload may be off it; on it its " +
+               "centre is at z = " + Approx(below_z + half);
+  }
+  message += "; or let it hang (no initial)";
+  sink_->Add(at.mark, at.key, std::move(message));
+  return false;
+}
+
+bool Loader::CheckClearOfGround(const PayloadEntry& p, const RigidTransform& X_WL,
+                                const std::string& where) {
+  const Loc& at = p.start->position_loc;
+  const double yaw = YawOf(X_WL);
+  for (const GroundEntry& g : ground_) {
+    const double depth =
+        OverlapDepth(X_WL.p_AB, yaw, p.size_m, g.box.X_WS.p_AB, g.yaw_rad, g.box.size_m);
+    if (depth <= kRestTolerance_m) continue;
+    sink_->Add(at.mark, at.key,
+               "payload '" + p.id + "' would start inside ground box '" + g.id + "' (" + g.path +
+                   "): " + where + " its box overlaps the ground box by " + Approx(depth) +
+                   " m (its bottom at z = " + Approx(X_WL.p_AB.z() - p.size_m.z() / 2) +
+                   " m in W, the box's top at z = " + Fmt(GroundTop(g)) +
+                   " m); move it clear, or rest it on the box's top");
+    return false;
+  }
+  return true;
+}
+
 void Loader::ResolvePayloadStart(PayloadEntry* p, const std::vector<VesselEntry>& vessels,
                                  const std::vector<std::string>& vessel_ids) {
   const PayloadStart& s = *p->start;
   const Loc& at = s.position_loc;
+  const double half = p->size_m.z() / 2;
   double z = s.z_m.value_or(0.0);
-  if (s.vessel) {
-    p->vessel_index = Resolve(*s.vessel, "vessel", vessel_ids);
-    if (p->vessel_index < 0) return;
+  const Quat q(Eigen::AngleAxisd(s.yaw_rad, Vec3::UnitZ()));
+  if (s.on && !ResolveOn(*s.on, vessel_ids, &p->vessel_index, &p->ground_index)) return;
+  if (!s.read_ok) return;  // reported there
+  RigidTransform X_WL;     // the pose in W (a vessel level at its station)
+  if (p->vessel_index >= 0) {
     const VesselEntry& v = vessels[static_cast<std::size_t>(p->vessel_index)];
     if (!v.spec) return;  // reported there
     const BoxHull& hull = v.spec->hull;
@@ -1839,9 +2064,44 @@ void Loader::ResolvePayloadStart(PayloadEntry* p, const std::vector<VesselEntry>
     }
     // On the deck: the box's bottom on the deck top, z = depth - draft in V.
     const double deck_z = hull.depth_m - hull.draft_m;
-    if (!s.z_m) z = deck_z + p->size_m.z() / 2;
+    if (!s.z_m) z = deck_z + half;
+    X_WL = StationPose(v) * RigidTransform{q, Vec3(s.x_m, s.y_m, z)};
+    if (!CheckClearOfGround(*p, X_WL, "at its station on vessel '" + v.id + "',")) return;
+  } else if (p->ground_index >= 0) {
+    // On the ground box's top face: x, y (and yaw) in W.
+    const GroundEntry& g = ground_[static_cast<std::size_t>(p->ground_index)];
+    const double top = GroundTop(g);
+    if (!OverGroundTop(g, s.x_m, s.y_m)) {
+      const Eigen::Vector2d in = InGroundAxes(g, s.x_m, s.y_m);
+      sink_->Add(at.mark, at.key,
+                 "x = " + Fmt(s.x_m) + " m, y = " + Fmt(s.y_m) +
+                     " m (in W) is not on the top of ground box '" + g.id + "': it is " +
+                     Approx(in.x()) + " m, " + Approx(in.y()) +
+                     " m from its centre along its axes, outside its half sizes " +
+                     Fmt(g.box.size_m.x() / 2) + " m, " + Fmt(g.box.size_m.y() / 2) + " m");
+      return;
+    }
+    if (!s.z_m) {
+      z = top + half;  // the box's bottom on its top
+    } else if (std::abs(*s.z_m - half - top) > kRestTolerance_m) {
+      const double gap = *s.z_m - half - top;
+      sink_->Add(at.mark, at.key,
+                 "z = " + Fmt(*s.z_m) + " m puts the bottom of payload '" + p->id + "' " +
+                     Approx(std::abs(gap)) + " m " + (gap > 0 ? "above" : "below") +
+                     " the top of ground box '" + g.id + "' (z = " + Fmt(top) +
+                     " m): " + (gap > 0 ? "it would not rest on it" : "it would start inside it") +
+                     "; leave z out (its bottom on the top), or give z = " + Approx(top + half));
+      return;
+    }
+    X_WL = {q, Vec3(s.x_m, s.y_m, z)};
+    if (!CheckClearOfGround(*p, X_WL, "on it,")) return;
+  } else {
+    // on: world (z given): on a ground box's top or the seabed, clear of the other boxes.
+    X_WL = {q, Vec3(s.x_m, s.y_m, z)};
+    if (!CheckClearOfGround(*p, X_WL, "at its pose,")) return;
+    if (!CheckSupported(*p, X_WL.p_AB)) return;
   }
-  p->X_PL = {Quat(Eigen::AngleAxisd(s.yaw_rad, Vec3::UnitZ())), Vec3(s.x_m, s.y_m, z)};
+  p->X_PL = {q, Vec3(s.x_m, s.y_m, z)};
   p->start_ok = true;
 }
 
@@ -1885,8 +2145,8 @@ void Loader::CheckJustTaut(const CraneEntry& c, const PayloadEntry& p,
 
 ContactsEntry Loader::ReadContacts(const MapReader& top) {
   ContactsEntry out;
-  const auto m =
-      top.Map("contacts", Need::kOptional, {"enabled", "restitution", "friction", "seabed"});
+  const auto m = top.Map("contacts", Need::kOptional,
+                         {"enabled", "restitution", "friction", "seabed", "ground"});
   if (!m) return out;
   out.enabled = Flag(*m, "enabled").value_or(true);
   out.restitution =
@@ -1894,15 +2154,65 @@ ContactsEntry Loader::ReadContacts(const MapReader& top) {
   out.friction =
       NumberIn(*m, "friction", Need::kOptional, Closed(0.0, kMaxFriction)).value_or(out.friction);
   out.seabed = Flag(*m, "seabed").value_or(true);
+  const auto list = m->List("ground", Need::kOptional);
+  if (!list) return out;
+  out.ground_loc = LocOf(*m, "ground");
+  // Ground boxes are contact shapes: with contacts off there would be none (contradictory).
+  if (!out.enabled) {
+    m->Error("ground",
+             "contacts are off (contacts.enabled: false), so the ground boxes would not be built "
+             "and nothing would rest on them: remove ground, or turn contacts on");
+  }
+  if (list->size() > kMaxGroundBoxes) {
+    m->Error("ground", "too many ground boxes: " + std::to_string(list->size()) +
+                           " listed; the loader takes at most " + std::to_string(kMaxGroundBoxes) +
+                           " (each is a contact shape paired with every payload)");
+  }
+  for (std::size_t g = 0; g < list->size(); ++g) {
+    const YAML::Node item = (*list)[g];
+    out.ground.push_back(ReadGround(item, m->PathOf("ground") + "[" + std::to_string(g) + "]",
+                                    MarkOr(item, m->MarkOf("ground"))));
+  }
   return out;
 }
 
-// Payload boxes against every vessel hull (keel to deck), the seabed and each other
-// (model_contacts.h).
+GroundEntry Loader::ReadGround(const YAML::Node& node, const std::string& path,
+                               const YAML::Mark& where) {
+  GroundEntry out;
+  out.path = path;
+  const std::size_t before = sink_->count();
+  const MapReader m(sink_, node, path, where, {"id", "center_m", "size_m", "yaw_deg"});
+  if (!m.valid()) return out;
+  if (const auto id = ReadId(m, "ground box")) {
+    out.id = *id;
+    if (*id == "world") {
+      m.Error("id",
+              "'world' is reserved (payloads[j].initial.on: world puts a payload's pose in "
+              "W); name the ground box after what it is: quay, yard, dock_wall");
+    }
+  }
+  const auto center = Vector3(m, "center_m", Need::kRequired, Closed(-kMaxGround_m, kMaxGround_m));
+  const auto size = Vector3(m, "size_m", Need::kRequired, Range{0.0, false, kMaxGround_m, true});
+  out.yaw_rad =
+      NumberIn(m, "yaw_deg", Need::kOptional, Closed(-kMaxSlewDeg, kMaxSlewDeg)).value_or(0.0) *
+      kRadPerDeg;
+  if (center) out.box.X_WS.p_AB = *center;
+  if (size) out.box.size_m = *size;
+  out.box.X_WS.q_AB = Quat(Eigen::AngleAxisd(out.yaw_rad, Vec3::UnitZ()));
+  out.box.id = out.id;
+  out.ok = sink_->count() == before;
+  return out;
+}
+
+// Payload boxes against every vessel hull (keel to deck), the seabed, the ground boxes and each
+// other (model_contacts.h).
 void Loader::BuildContacts(const ContactsEntry& e, Model* model) {
   model->contacts = contact::ContactGeometry{};
   if (!e.enabled || model->payloads.empty()) return;
-  model->contacts = MakeModelContacts(*model, {e.restitution, e.friction}, e.seabed);
+  std::vector<GroundBox> ground;
+  for (const GroundEntry& g : e.ground)
+    ground.push_back(g.box);
+  model->contacts = MakeModelContacts(*model, {e.restitution, e.friction}, e.seabed, ground);
 }
 
 // One entry of environment.waves: a regular wave or an irregular sea, appended to *sea.
@@ -2047,6 +2357,31 @@ std::optional<Model> Loader::Load(const YAML::Node& doc, std::string* descriptio
              cranes.push_back(ReadCrane(n, path, where));
            });
   const ContactsEntry contacts = ReadContacts(top);
+  contacts_on_ = contacts.enabled;
+  seabed_shape_ = contacts.enabled && contacts.seabed && std::isfinite(water_depth_m_);
+  if (contacts.enabled) {
+    std::copy_if(contacts.ground.begin(), contacts.ground.end(), std::back_inserter(ground_),
+                 [](const GroundEntry& g) { return g.ok; });
+  }
+  // Every ground box pairs with every payload: the pairs must fit rt_core's contact geometry.
+  if (contacts.enabled && !contacts.ground.empty() && !payloads.empty()) {
+    const std::size_t np = payloads.size();
+    const std::size_t others = vessels.size() + (seabed_shape_ ? 1 : 0) + contacts.ground.size();
+    const std::size_t pairs = np * others + np * (np - 1) / 2;
+    const std::size_t shapes = np + others;
+    if (pairs > static_cast<std::size_t>(contact::kMaxContactPairs) ||
+        shapes > static_cast<std::size_t>(contact::kMaxContactShapes)) {
+      sink_->Add(contacts.ground_loc.mark, contacts.ground_loc.key,
+                 std::to_string(contacts.ground.size()) + " ground boxes with " +
+                     std::to_string(np) + " payload(s) make " + std::to_string(pairs) +
+                     " contact pairs (each payload with each vessel, the seabed, each ground box "
+                     "and each other payload) and " +
+                     std::to_string(shapes) + " shapes; rt_core holds at most " +
+                     std::to_string(contact::kMaxContactPairs) + " pairs (kMaxContactPairs) and " +
+                     std::to_string(contact::kMaxContactShapes) +
+                     " shapes (kMaxContactShapes): list fewer ground boxes");
+    }
+  }
 
   CheckUniqueIds();
   std::vector<std::string> vessel_ids, payload_ids;

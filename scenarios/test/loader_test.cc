@@ -1323,12 +1323,13 @@ TEST(LoaderRestingTest, GivenHeightPaidOutAndWorldPose) {
   ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
   EXPECT_EQ(r.scenario->model.initial.payloads[0].X_PL.p_AB, Vec3(-15.0, -5.0, 5.5));
   EXPECT_DOUBLE_EQ(r.scenario->model.initial.cranes[0].paid_out_m, 10.0);
-  // On the world (a quay): the pose in W.
+  // On the world (on a quay, its top at z = 0): the pose in W.
   std::string text = Replace(kValid, "    vessel: barge\n", "");
   text = Replace(text, "slew: {initial_deg: -90,", "slew: {initial_deg: 0,");
   text = Replace(text, "initial_paid_out_m: 10, ", "");
   text = Replace(text, "    mass_kg: 5000\n",
                  "    mass_kg: 5000\n    initial: {on: world, position_m: [-15, -5, 2]}\n");
+  text += "contacts:\n  ground:\n    - {id: quay, center_m: [-15, -5, -1], size_m: [20, 20, 2]}\n";
   r = Load(text);
   ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
   EXPECT_EQ(r.scenario->model.initial.payloads[0].vessel_index, -1);
@@ -1365,7 +1366,8 @@ TEST(LoaderRestingTest, RestingErrors) {
       {"    initial: {on: world, position_m: [0, 11]}\n", "payloads[0].initial.position_m",
        "on: world needs the height", "initial:"},
       {"    initial: {on: barg, position_m: [0, 0]}\n", "payloads[0].initial.on",
-       "no vessel has the id 'barg'; did you mean 'barge'?", "initial:"},
+       "no vessel or ground box (contacts.ground) has the id 'barg'; did you mean 'barge'?",
+       "initial:"},
       {"    initial: {position_m: [0, 0]}\n", "payloads[0].initial.on", "missing required key 'on'",
        "initial:"},
       {"    initial: {on: barge, position_m: [0, 0, 1, 2]}\n", "payloads[0].initial.position_m",
@@ -1656,6 +1658,280 @@ TEST(LoaderContactsTest, ContactErrors) {
     EXPECT_EQ(e->line, 3) << c.contacts;
     EXPECT_EQ(r.errors.size(), 1u) << c.contacts << "\n" << FormatErrors(r.errors);
   }
+}
+
+// --- ground boxes (contacts.ground) and payloads resting on them ---------------------------------
+
+// A fixed crane on a quay (a ground box, its top at z = 3 m) and a box resting on it under the boom
+// tip, the rope just taut; a dock wall along the quay's -y side.
+const std::string kQuay = R"(liftsim_scenario: 1
+name: quay_lift
+cranes:
+  - id: main
+    base: {position_m: [-30, -5, 3]}
+    boom_foot_m: [1, 0, 2]
+    boom_length_m: 20
+    slew: {initial_deg: 0, max_speed_degps: 5, max_accel_degps2: 4}
+    luff: {initial_deg: 45, min_deg: 10, max_deg: 80, max_speed_degps: 2, max_accel_degps2: 1}
+    hoist: {min_paid_out_m: 1, max_paid_out_m: 50, max_speed_mps: 0.5, max_accel_mps2: 0.25}
+    wire: {ea_N: 1.0e8}
+    payload: box1
+payloads:
+  - id: box1
+    shape: {type: box, size_m: [2, 3, 4]}
+    mass_kg: 5000
+    initial: {on: quay, position_m: [-15, -5]}
+contacts:
+  ground:
+    - {id: quay, center_m: [-20, 0, 1.5], size_m: [40, 30, 3]}
+    - {id: wall, center_m: [-20, -16, 3], size_m: [40, 2, 6], yaw_deg: 0}
+)";
+
+TEST(LoaderGroundTest, GroundBoxesAreWorldShapesAndPayloadsRestOnThem) {
+  LoadResult r = Load(kQuay);
+  ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
+  const Model& m = r.scenario->model;
+  const contact::ContactGeometry& g = m.contacts;
+  ASSERT_EQ(g.shapes.size(), 3u);
+  EXPECT_EQ(g.shapes[1].name, "ground:quay");
+  EXPECT_EQ(g.shapes[1].kind, contact::ShapeKind::kBox);
+  EXPECT_EQ(g.shapes[1].body, kWorldContactBody);
+  EXPECT_EQ(g.shapes[1].X_BS.p_AB, Vec3(-20.0, 0.0, 1.5));
+  EXPECT_EQ(g.shapes[1].half_extents_m, Vec3(20.0, 15.0, 1.5));
+  EXPECT_EQ(g.shapes[2].name, "ground:wall");
+  ASSERT_EQ(g.pairs.size(), 2u);  // the box with the quay and with the wall
+  // On the quay's top: x, y in W, its bottom on the top (z = 3 + 4 / 2).
+  ASSERT_EQ(m.initial.payloads.size(), 1u);
+  const InitialConditions::Payload& p = m.initial.payloads[0];
+  EXPECT_TRUE(p.resting);
+  EXPECT_EQ(p.vessel_index, -1);
+  EXPECT_EQ(p.X_PL.p_AB, Vec3(-15.0, -5.0, 5.0));
+  EXPECT_DOUBLE_EQ(m.initial.cranes[0].paid_out_m, 0.0);  // just taut
+  const State s = MakeInitialState(m);
+  EXPECT_EQ(s.payloads[0].X_WL.p_AB, Vec3(-15.0, -5.0, 5.0));
+  // The same pose given in W (on: world, z within 1 mm of the top), and with z on the quay.
+  for (const char* initial : {"initial: {on: world, position_m: [-15, -5, 5.0005]}",
+                              "initial: {on: quay, position_m: [-15, -5, 4.9995], yaw_deg: 30}"}) {
+    r = Load(Replace(kQuay, "initial: {on: quay, position_m: [-15, -5]}", initial));
+    ASSERT_TRUE(r.ok()) << initial << "\n" << FormatErrors(r.errors);
+    EXPECT_EQ(r.scenario->model.initial.payloads[0].vessel_index, -1);
+  }
+  // A quay turned 90 deg about z: its top spans x in [-35, -5], y in [-20, 20].
+  const std::string turned =
+      Replace(kQuay, "size_m: [40, 30, 3]}", "size_m: [40, 30, 3], yaw_deg: 90}");
+  r = Load(turned);
+  ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
+  EXPECT_NEAR(r.scenario->model.contacts.shapes[1].X_BS.q_AB.angularDistance(
+                  Quat(Eigen::AngleAxisd(90 * kDeg, Vec3::UnitZ()))),
+              0.0, 1e-12);
+  r = Load(Replace(turned, "position_m: [-15, -5]}", "position_m: [-38, -5]}"));
+  const ScenarioError* e = Find(r, "payloads[0].initial.position_m");
+  ASSERT_NE(e, nullptr);
+  EXPECT_THAT(e->message, HasSubstr("x = -38 m, y = -5 m (in W) is not on the top of ground box "
+                                    "'quay': it is -5 m, 18 m from its centre along its axes, "
+                                    "outside its half sizes 20 m, 15 m"));
+  // Ground boxes without payloads: nothing to touch.
+  const std::string hook_only =
+      Replace(kQuay, "hoist: {min_paid_out_m", "hoist: {initial_paid_out_m: 10, min_paid_out_m");
+  r = Load(hook_only.substr(0, hook_only.find("    payload: box1")) +
+           hook_only.substr(hook_only.find("contacts:")));
+  ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
+  EXPECT_TRUE(r.scenario->model.contacts.pairs.empty());
+}
+
+TEST(LoaderGroundTest, OnTheWorldAPayloadRestsOnAGroundBoxOrTheSeabed) {
+  // On the seabed (20 m of water): a given paid-out length, no quay under it.
+  std::string text =
+      Replace(kQuay, "hoist: {min_paid_out_m", "hoist: {initial_paid_out_m: 10, min_paid_out_m");
+  text = Replace(text, "name: quay_lift\n", "name: quay_lift\nenvironment: {water_depth_m: 20}\n");
+  const std::string seabed = Replace(text, "initial: {on: quay, position_m: [-15, -5]}",
+                                     "initial: {on: world, position_m: [10, -5, -18]}");
+  LoadResult r = Load(seabed);
+  ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
+  EXPECT_EQ(r.scenario->model.initial.payloads[0].X_PL.p_AB, Vec3(10.0, -5.0, -18.0));
+  struct Case {
+    std::string text;
+    const char* message;
+  };
+  const Case cases[] = {
+      {Replace(seabed, "[10, -5, -18]", "[10, -5, -19]"),
+       "payload 'box1' would start in the seabed: its bottom at z = -21 m in W is below the seabed "
+       "at z = -20 m (environment.water_depth_m); on the seabed its centre is at z = -18"},
+      {Replace(seabed, "[10, -5, -18]", "[10, -5, -17]"),
+       "payload 'box1' rests on nothing at x = 10 m, y = -5 m: its bottom at z = -19 m in W is 1 m "
+       "above the seabed (z = -20 m), more than the 1 mm a resting payload may be off it; on it "
+       "its centre is at z = -18; or let it hang (no initial)"},
+      {Replace(seabed, "contacts:\n", "contacts:\n  seabed: false\n"),
+       "payload 'box1' rests on nothing at x = 10 m, y = -5 m: its bottom at z = -20 m in W has no "
+       "ground box's top under it (contacts.ground) and no seabed; or let it hang (no initial)"},
+      // Over the quay and the seabed: the nearest top under it is named.
+      {Replace(seabed, "[10, -5, -18]", "[-15, -5, 6]"),
+       "its bottom at z = 4 m in W is 1 m above the top of ground box 'quay' (z = 3 m), more than "
+       "the 1 mm a resting payload may be off it; on it its centre is at z = 5"},
+      {Replace(seabed, "[10, -5, -18]", "[-15, -5, 4]"),
+       "payload 'box1' would start inside ground box 'quay' (contacts.ground[0]): at its pose, its "
+       "box overlaps the ground box by 1 m (its bottom at z = 2 m in W, the box's top at z = 3 m); "
+       "move it clear, or rest it on the box's top"},
+      // Contacts off: nothing holds it (and no ground boxes: they are contact shapes).
+      {Replace(seabed.substr(0, seabed.find("contacts:")), "name: quay_lift\n",
+               "name: quay_lift\ncontacts: {enabled: false}\n"),
+       "payload 'box1' rests in W, but contacts are off (contacts.enabled: false): nothing would "
+       "hold it"},
+  };
+  for (const Case& c : cases) {
+    r = Load(c.text);
+    const ScenarioError* e = Find(r, "payloads[0].initial.position_m");
+    if (e == nullptr) continue;
+    EXPECT_THAT(e->message, HasSubstr(c.message));
+    EXPECT_EQ(e->line, LineOf(c.text, "initial:"));
+    EXPECT_EQ(r.errors.size(), 1u) << FormatErrors(r.errors);
+  }
+}
+
+TEST(LoaderGroundTest, GroundAndRestingErrorsNameTheKeyAndLine) {
+  struct Case {
+    std::string from;  // replaced in kQuay
+    std::string to;
+    const char* key;
+    const char* line_text;  // the error is on the line holding this (in the edited text)
+    const char* message;
+  };
+  const Case cases[] = {
+      // Resting on a ground box.
+      {"position_m: [-15, -5]}", "position_m: [5, -5]}", "payloads[0].initial.position_m",
+       "initial:", "x = 5 m, y = -5 m (in W) is not on the top of ground box 'quay'"},
+      {"position_m: [-15, -5]}", "position_m: [-15, -5, 5.5]}", "payloads[0].initial.position_m",
+       "initial:",
+       "z = 5.5 m puts the bottom of payload 'box1' 0.5 m above the top of ground box 'quay' (z = "
+       "3 m): it would not rest on it; leave z out (its bottom on the top), or give z = 5"},
+      {"position_m: [-15, -5]}", "position_m: [-15, -5, 4.9]}", "payloads[0].initial.position_m",
+       "initial:", "0.1 m below the top of ground box 'quay' (z = 3 m): it would start inside it"},
+      {"position_m: [-15, -5]}", "position_m: [-15, -14.5]}", "payloads[0].initial.position_m",
+       "initial:",
+       "payload 'box1' would start inside ground box 'wall' (contacts.ground[1]): on it, its box "
+       "overlaps the ground box by 1 m"},
+      {"on: quay,", "on: qay,", "payloads[0].initial.on", "initial:",
+       "no vessel or ground box (contacts.ground) has the id 'qay'; did you mean 'quay'?"},
+      {"on: quay,", "on: main,", "payloads[0].initial.on", "initial:",
+       "no vessel or ground box (contacts.ground) has the id 'main' ('main' is the id of crane "
+       "cranes[0])"},
+      // The ground boxes.
+      {"{id: wall,", "{id: quay,", "contacts.ground[1].id", "{id: quay, center_m: [-20, -16",
+       "duplicate id 'quay': already used by ground box contacts.ground[0] (line 20); ids are "
+       "unique across vessels, cranes, payloads and ground boxes"},
+      {"{id: wall,", "{id: box1,", "contacts.ground[1].id", "{id: box1,",
+       "duplicate id 'box1': already used by payload payloads[0]"},
+      {"{id: wall,", "{id: world,", "contacts.ground[1].id", "{id: world,",
+       "'world' is reserved (payloads[j].initial.on: world puts a payload's pose in W)"},
+      {"{id: wall,", "{id: 'dock wall',", "contacts.ground[1].id", "{id: 'dock wall',",
+       "'dock wall' contains ' '"},
+      {"size_m: [40, 30, 3]", "size_m: [40, 0, 3]", "contacts.ground[0].size_m[1]",
+       "size_m: [40, 0, 3]", "must be in (0, 10000] (got 0)"},
+      {"size_m: [40, 30, 3]", "size_m: [40, 30, 2e4]", "contacts.ground[0].size_m[2]",
+       "size_m: [40, 30, 2e4]", "must be in (0, 10000] (got 20000)"},
+      {"size_m: [40, 30, 3]", "size_m: [40, .inf, 3]", "contacts.ground[0].size_m[1]",
+       "size_m: [40, .inf, 3]", "expected a finite number"},
+      {"center_m: [-20, 0, 1.5]", "center_m: [-20, 0, 1e5]", "contacts.ground[0].center_m[2]",
+       "center_m: [-20, 0, 1e5]", "must be in [-10000, 10000] (got 1e+05)"},
+      {"size_m: [40, 30, 3]", "size_m: [40, 30]", "contacts.ground[0].size_m", "size_m: [40, 30]",
+       "expected a list of 3 numbers, got 2 items"},
+      {"yaw_deg: 0}", "yaw_deg: 400}", "contacts.ground[1].yaw_deg", "yaw_deg: 400",
+       "must be in [-360, 360] (got 400)"},
+      {", size_m: [40, 2, 6]", "", "contacts.ground[1].size_m", "{id: wall,",
+       "missing required key 'size_m'"},
+      {"yaw_deg: 0}", "heading_deg: 0}", "contacts.ground[1].heading_deg", "heading_deg: 0}",
+       "unknown key 'heading_deg'"},
+      {"contacts:\n  ground:\n", "contacts:\n  enabled: false\n  ground:\n", "contacts.ground",
+       "  ground:",
+       "contacts are off (contacts.enabled: false), so the ground boxes would not be built and "
+       "nothing would rest on them: remove ground, or turn contacts on"},
+      {"  ground:\n", "  grund:\n", "contacts.grund", "  grund:", "did you mean 'ground'?"},
+  };
+  for (const Case& c : cases) {
+    const std::string text = Replace(kQuay, c.from, c.to);
+    const LoadResult r = Load(text);
+    const ScenarioError* e = Find(r, c.key);
+    if (e == nullptr) continue;
+    EXPECT_THAT(e->message, HasSubstr(c.message)) << c.to;
+    EXPECT_EQ(e->line, LineOf(text, c.line_text)) << c.to;
+    // A misspelt ground key also leaves the payload on an unknown id.
+    if (std::string(c.key) == "contacts.grund") {
+      EXPECT_NE(Find(r, "payloads[0].initial.on"), nullptr);
+    } else {
+      EXPECT_EQ(r.errors.size(), 1u) << c.to << "\n" << FormatErrors(r.errors);
+    }
+  }
+}
+
+TEST(LoaderGroundTest, APayloadOnADeckMustStartClearOfTheGround) {
+  // On the barge's deck (z = 3 m in V, the barge at its station at the origin of W), under a
+  // ground box reaching down to z = 5 m (a pier's deck over the barge): 2 m into it.
+  std::string text = Resting("    initial: {on: barge, position_m: [-15, -5]}\n");
+  text += "contacts:\n  ground:\n    - {id: pier, center_m: [-15, -5, 6], size_m: [2, 2, 2]}\n";
+  LoadResult r = Load(text);
+  const ScenarioError* e = Find(r, "payloads[0].initial.position_m");
+  ASSERT_NE(e, nullptr);
+  EXPECT_THAT(e->message, HasSubstr("payload 'box1' would start inside ground box 'pier' "
+                                    "(contacts.ground[0]): at its station on vessel 'barge', its "
+                                    "box overlaps the ground box by 2 m"));
+  EXPECT_EQ(r.errors.size(), 1u) << FormatErrors(r.errors);
+  // Clear of it (the pier's underside at its top, z = 7 m): it loads.
+  r = Load(Replace(text, "center_m: [-15, -5, 6]", "center_m: [-15, -5, 8]"));
+  ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
+  EXPECT_EQ(r.scenario->model.initial.payloads[0].vessel_index, 0);
+}
+
+TEST(LoaderGroundTest, AHangingPayloadMustStartClearOfTheGround) {
+  // The tip at z = 3 + 2 + 20 sin 45 deg = 19.14 m over the quay (its top at z = 3 m); the box
+  // hangs by its top centre, 4 m tall.
+  std::string text = Replace(kQuay, "    initial: {on: quay, position_m: [-15, -5]}\n", "");
+  text = Replace(text, "hoist: {min_paid_out_m", "hoist: {initial_paid_out_m: 10, min_paid_out_m");
+  LoadResult r = Load(text);
+  ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
+  text = Replace(text, "initial_paid_out_m: 10", "initial_paid_out_m: 14");
+  r = Load(text);
+  const ScenarioError* e = Find(r, "cranes[0].hoist.initial_paid_out_m");
+  ASSERT_NE(e, nullptr);
+  EXPECT_THAT(e->message, HasSubstr("payload 'box1' would start inside ground box 'quay': it hangs "
+                                    "over it with its bottom at z = 1.142 m in W, below its top at "
+                                    "z = 3 m; pay out at most 12.14 m, or rest it on the box "
+                                    "(payloads[j].initial: {on: quay, position_m: [x, y]})"));
+  EXPECT_EQ(e->line, LineOf(text, "hoist: {"));
+  EXPECT_EQ(r.errors.size(), 1u) << FormatErrors(r.errors);
+}
+
+TEST(LoaderGroundTest, GroundBoxesAreBounded) {
+  // At most 16 ground boxes.
+  std::string many;
+  for (int g = 0; g < 17; ++g)
+    many += "    - {id: g" + std::to_string(g) + ", center_m: [100, " + std::to_string(10 * g) +
+            ", 0], size_m: [1, 1, 1]}\n";
+  std::string text = kQuay + many;
+  LoadResult r = Load(text);
+  const ScenarioError* e = Find(r, "contacts.ground");
+  ASSERT_NE(e, nullptr);
+  EXPECT_THAT(e->message, HasSubstr("too many ground boxes: 19 listed; the loader takes at most 16 "
+                                    "(each is a contact shape paired with every payload)"));
+  EXPECT_EQ(r.errors.size(), 1u) << FormatErrors(r.errors);
+  // Every ground box pairs with every payload (and the payloads with each other): with 4
+  // payloads, 7 ground boxes make 4 x 7 + 6 = 34 pairs, more than rt_core's 32.
+  std::string payloads;
+  for (int j = 2; j <= 4; ++j)
+    payloads += "  - id: p" + std::to_string(j) + "\n    shape: {type: box, size_m: [1, 1, 1]}\n" +
+                "    mass_kg: 100\n";
+  text = Replace(kQuay, "contacts:\n", payloads + "contacts:\n");
+  // The quay, the wall and g0..g3: 4 x 6 + 6 = 30 pairs; with g4 too, 34.
+  const std::size_t g4 = many.find("    - {id: g4");
+  const std::string six = text + many.substr(0, g4);
+  r = Load(six);
+  ASSERT_TRUE(r.ok()) << FormatErrors(r.errors);
+  EXPECT_EQ(r.scenario->model.contacts.pairs.size(), 30u);
+  r = Load(six + many.substr(g4, many.find("    - {id: g5") - g4));
+  e = Find(r, "contacts.ground");
+  ASSERT_NE(e, nullptr);
+  EXPECT_THAT(e->message, HasSubstr("7 ground boxes with 4 payload(s) make 34 contact pairs"));
+  EXPECT_THAT(e->message, HasSubstr("rt_core holds at most 32 pairs (kMaxContactPairs)"));
+  EXPECT_EQ(r.errors.size(), 1u) << FormatErrors(r.errors);
 }
 
 // --- the library's lift-off scenario ------------------------------------------------------------
@@ -2098,18 +2374,23 @@ TEST(LoaderGantryTest, InitialStateChecksUseTheTrolleysHoistPoint) {
                                     "top is 4 m above the wire attachment; pay out more than 4 "
                                     "falls x that = 16 m"));
   EXPECT_EQ(r.errors.size(), 1u) << FormatErrors(r.errors);
-  // Resting on the world above the hoist point, the rope left "just taut".
+  // Resting on the world above the hoist point (on a tower, its top at z = 58 m), the rope left
+  // "just taut".
   text = Replace(kGantry, "initial_paid_out_m: 80, ", "");
   text = Replace(text, "    mass_kg: 150000\n",
-                 "    mass_kg: 150000\n    initial: {on: world, position_m: [20, 5, 60]}\n");
+                 "    mass_kg: 150000\n    initial: {on: world, position_m: [20, 5, 60]}\n"
+                 "contacts:\n  ground:\n"
+                 "    - {id: tower, center_m: [20, 5, 29], size_m: [20, 20, 58]}\n");
   r = Load(text);
   e = Find(r, "cranes[0].hoist.initial_paid_out_m");
   ASSERT_NE(e, nullptr);
   EXPECT_THAT(e->message, HasSubstr("not below the trolley's hoist point (z = 51.5 m): raise the "
                                     "hoist point or rest it lower"));
   EXPECT_EQ(r.errors.size(), 1u) << FormatErrors(r.errors);
-  // Resting under it, too far down for the hook limits.
+  // Resting under it (in a pit, its floor at z = -62 m), too far down for the hook limits.
   text = Replace(text, "position_m: [20, 5, 60]", "position_m: [20, 5, -60]");
+  text = Replace(text, "center_m: [20, 5, 29], size_m: [20, 20, 58]",
+                 "center_m: [20, 5, -72], size_m: [20, 20, 20]");
   r = Load(text);
   e = Find(r, "cranes[0].hoist.initial_paid_out_m");
   ASSERT_NE(e, nullptr);
@@ -2587,36 +2868,104 @@ TEST(LoaderGantryTest, TheShippedShipyardLiftLoads) {
   EXPECT_EQ(lower.payload_index, 0);
   EXPECT_EQ(lower.rigging.num_slings, 2);
   EXPECT_NEAR(lower.reference_inertia.mass, 40e3, 1e-6);
-  // The lift points 2 m and 4 m from the block's centre of gravity: 2/3 and 1/3 of the block
-  // on the two hoists at rest (the lever rule, with the hooks' horizontal distances from it as
-  // the block hangs, the ropes' and slings' stretch tilting it a little); each hook load also
-  // carries its hook block and the lumped share of its rope (HookMass).
-  const State s = MakeInitialState(m);
+  // The block rests on the quay (a ground box, its top at the rails' level z = 3 m), both ropes
+  // just taut.
+  ASSERT_EQ(m.initial.payloads.size(), 1u);
+  EXPECT_TRUE(m.initial.payloads[0].resting);
+  EXPECT_EQ(m.initial.payloads[0].vessel_index, -1);
+  EXPECT_EQ(m.initial.payloads[0].X_PL.p_AB, Vec3(0.0, 0.0, 5.0));
+  EXPECT_DOUBLE_EQ(m.initial.cranes[0].paid_out_m, 0.0);
+  EXPECT_DOUBLE_EQ(m.initial.cranes[1].paid_out_m, 0.0);
+  ASSERT_EQ(m.contacts.shapes.size(), 2u);
+  EXPECT_EQ(m.contacts.shapes[1].name, "ground:quay");
+  EXPECT_DOUBLE_EQ(m.contacts.shapes[1].X_BS.p_AB.z() + m.contacts.shapes[1].half_extents_m.z(),
+                   3.0);
+  ASSERT_EQ(m.contacts.pairs.size(), 1u);
+  // 60 s at rest: the block stays put on the quay, which carries its weight; the hooks carry
+  // their hook blocks and ropes only.
   const double g = m.gravity_mps2;
+  const double weight = 150e3 * g;
   Workspace ws = MakeWorkspace(m);
   Outputs out;
-  State run = s;
-  Step(m, Inputs{}, &run, &out, &ws);
-  double share_kg[2], arm_m[2];
+  Inputs in;
+  State run = MakeInitialState(m);
+  const Vec3 p0 = run.payloads[0].X_WL.p_AB;
+  EXPECT_NEAR(p0.z(), 5.0, 1e-9);
+  double max_move = 0.0, contact_sum = 0.0, rest_load[2] = {0.0, 0.0};
+  int n = 0;
+  for (int k = 0; k < 60000; ++k) {
+    Step(m, in, &run, &out, &ws);
+    max_move = std::max(max_move, (run.payloads[0].X_WL.p_AB - p0).norm());
+    if (k >= 10000) {
+      contact_sum += out.payloads[0].contact_force_W.z();
+      for (int i = 0; i < 2; ++i)
+        rest_load[i] += out.cranes[i].hook_load_N;
+      ++n;
+    }
+  }
+  double hook_kg[2];
   for (int i = 0; i < 2; ++i) {
     const CraneModel& k = m.cranes[static_cast<std::size_t>(i)];
     const Vec3 p_WT = k.X_VC * HoistTipInBase(k, run.cranes[i]).p_CT;
-    const Vec3 p_WH = run.cranes[i].rigging.hook.p_WH;
-    share_kg[i] =
-        out.cranes[i].hook_load_N / g - rigging::HookMass(k.rigging, (p_WH - p_WT).norm());
-    arm_m[i] = std::abs(p_WH.y() - run.payloads[0].X_WL.p_AB.y());
+    hook_kg[i] = rigging::HookMass(k.rigging, (run.cranes[i].rigging.hook.p_WH - p_WT).norm());
+    rest_load[i] /= n;
+  }
+  std::printf(
+      "shipyard at rest 60 s: max displacement %.3g mm, contact force / m g - 1 = %.2e, hook "
+      "loads %.4e N, %.4e N (hook blocks and ropes %.4e N, %.4e N)\n",
+      max_move * 1e3, contact_sum / n / weight - 1.0, rest_load[0], rest_load[1], hook_kg[0] * g,
+      hook_kg[1] * g);
+  EXPECT_LT(max_move, 1e-3);
+  EXPECT_TRUE(out.payloads[0].in_contact);
+  EXPECT_NEAR(contact_sum / n / weight, 1.0, 1e-3);
+  for (int i = 0; i < 2; ++i)
+    EXPECT_NEAR(rest_load[i] / (hook_kg[i] * g), 1.0, 0.01) << i;
+  // Lift-off: both hoists up for 10 s (the hooks take up the slack, then the block), then held
+  // 30 s (the loads averaged over the last 5 s). The lift points 2 m and 4 m from the block's
+  // centre of gravity: 2/3 and 1/3 of it on the two hoists (the lever rule, with the hooks'
+  // horizontal distances from it as the block hangs, the ropes' and slings' stretch tilting it a
+  // little); each hook load also carries its hook block and the lumped share of its rope
+  // (HookMass).
+  in.cranes[0].hoist = 1.0;
+  in.cranes[1].hoist = 1.0;
+  for (int k = 0; k < 10000; ++k)
+    Step(m, in, &run, &out, &ws);
+  in.cranes[0].hoist = 0.0;
+  in.cranes[1].hoist = 0.0;
+  bool touched = false;
+  double share_kg[2] = {0.0, 0.0}, arm_m[2] = {0.0, 0.0};
+  n = 0;
+  for (int k = 0; k < 30000; ++k) {
+    Step(m, in, &run, &out, &ws);
+    if (k >= 5000) touched = touched || out.payloads[0].in_contact;
+    if (k < 25000) continue;
+    for (int i = 0; i < 2; ++i) {
+      const CraneModel& c_i = m.cranes[static_cast<std::size_t>(i)];
+      const Vec3 p_WT = c_i.X_VC * HoistTipInBase(c_i, run.cranes[i]).p_CT;
+      const Vec3 p_WH = run.cranes[i].rigging.hook.p_WH;
+      share_kg[i] +=
+          out.cranes[i].hook_load_N / g - rigging::HookMass(c_i.rigging, (p_WH - p_WT).norm());
+      arm_m[i] += std::abs(p_WH.y() - run.payloads[0].X_WL.p_AB.y());
+    }
+    ++n;
+  }
+  for (int i = 0; i < 2; ++i) {
+    share_kg[i] /= n;
+    arm_m[i] /= n;
   }
   const double lever0 = 150e3 * arm_m[1] / (arm_m[0] + arm_m[1]);
+  const double clearance = run.payloads[0].X_WL.p_AB.z() - p0.z();
   std::printf(
-      "shipyard: hook loads %.4e N, %.4e N; block shares %.1f kg, %.1f kg (lever rule "
+      "shipyard lifted: %.3f m clear of the quay; block shares %.1f kg, %.1f kg (lever rule "
       "%.1f kg, %.1f kg; arms %.4f m, %.4f m)\n",
-      out.cranes[0].hook_load_N, out.cranes[1].hook_load_N, share_kg[0], share_kg[1], lever0,
-      150e3 - lever0, arm_m[0], arm_m[1]);
+      clearance, share_kg[0], share_kg[1], lever0, 150e3 - lever0, arm_m[0], arm_m[1]);
+  EXPECT_FALSE(touched);
+  EXPECT_GT(clearance, 0.3);
   EXPECT_NEAR(share_kg[0] + share_kg[1], 150e3, 0.001 * 150e3);
-  EXPECT_NEAR(share_kg[0] / lever0, 1.0, 1e-3);
+  // The block still swings a little across the span (some 3 cm/s) from the uneven pick-up: the
+  // lever rule, a statics result, holds to its swing's shift of the arms.
+  EXPECT_NEAR(share_kg[0] / lever0, 1.0, 0.01);
   EXPECT_NEAR(share_kg[0], 100e3, 0.01 * 100e3);
-  // Clear of the quay (z = 3 m): the block's bottom 2.8 m above it.
-  EXPECT_NEAR(s.payloads[0].X_WL.p_AB.z() - 2.0 - 3.0, 2.8, 0.1);
 }
 
 }  // namespace

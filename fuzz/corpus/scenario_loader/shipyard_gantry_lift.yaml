@@ -1,22 +1,23 @@
-# A heavy lift in a shipyard: a goliath (gantry) crane on the quay holds a 150 t steel block (a
-# ship's hull section) with its two trolleys, the upper one on the girder and the lower one
-# under it (portal: goliath), each on a four-fall hook block and two slings to one side of the
-# block, just lifted clear of the quay: ready to travel it along the rails, trolley it across the
-# span, lower, hoist or tilt it (pendulum motion of the block under the portal's and the
+# A heavy lift in a shipyard: a goliath (gantry) crane on the quay over a 150 t steel block (a
+# ship's hull section) resting on the quay, rigged to its two trolleys, the upper one on the
+# girder and the lower one under it (portal: goliath), each with a four-fall hook block and two
+# slings to one side of the block, the ropes just taut: ready to hoist it off the quay (the
+# hoists take up the slack, then its weight), travel it along the rails, trolley it across the
+# span, lower it back, or tilt it (pendulum motion of the block under the portal's and the
 # trolleys' accelerations). The lift points are 2 m and 4 m either side of the block's centre
-# of gravity: by the lever rule the upper hoist carries 2/3 of it (100 t), the lower 1/3 (50 t).
-# No vessel and no sea state: calm water, the crane fixed to the world. Format: docs/scenarios.md.
-#
-# The quay itself is not modelled (rt_core has no ground shape for the world, only the seabed
-# plane under water), so the block starts hanging, not resting on it: it must not be lowered
-# below the quay's level (z = 3 m), which the hook's lower limit keeps it above.
+# of gravity: by the lever rule, once it hangs, the upper hoist carries 2/3 of it (100 t), the
+# lower 1/3 (50 t). No vessel and no sea state: calm water, the crane fixed to the world. The
+# quay is a ground box (contacts.ground), its top at the rails' level (z = 3 m); the block rests
+# on it (payloads[0].initial: on: quay) until it is lifted, and lands on it when lowered.
+# Format: docs/scenarios.md.
 liftsim_scenario: 1
 name: shipyard_gantry_lift
 description: >-
   Shipyard goliath crane, 60 m span, 50 m under the upper trolley (400 t girder, two 150 t legs,
   60 t upper and 40 t lower trolley), fixed on its rails on the quay; a 150 t, 12 m x 10 m x 4 m
-  steel block hangs 2.8 m above the quay from both trolleys' hook blocks (6 t and 4 t, four falls
-  each), on two 12.6 m slings each, 100 t on the upper hoist and 50 t on the lower.
+  steel block rests on the quay, rigged to both trolleys' hook blocks (6 t and 4 t, four falls
+  each, the ropes just taut) with two 12.6 m slings each: 100 t on the upper hoist and 50 t on
+  the lower once lifted.
 
 simulation:
   dt_s: 0.001
@@ -46,15 +47,14 @@ cranes:
     # starts 2 m to the -y side of mid-span, above its padeyes on the block.
     trolley: {initial_m: -2.0, min_m: -25.0, max_m: 25.0, max_speed_mps: 0.5, max_accel_mps2: 0.2}
     # Four falls: the hook moves at a quarter of the line speed (0.1 m/s, 6 m/min, at full
-    # speed). 120 m paid out: the hook hangs 30 m below the hoist point, at z = 21.5 m; the
-    # slings stand 11.6 m, the block's top at z = 9.9 m, its bottom 2.9 m above the quay (2.8 m
-    # with the ropes' and the slings' stretch under the load).
-    # Hook limits: up to 3 m under the trolley (12 m), down to the block's bottom about 0.5 m
-    # above the quay (129 m).
+    # speed). initial_paid_out_m left out: the rope starts just taut to the hook above the
+    # resting block (its slings stand 11.6 m above the padeyes on its top, z = 7 m: the hook at
+    # z = 18.6 m, 32.9 m under the hoist point: 131.8 m paid out). Hook limits: up to 3 m under
+    # the trolley (12 m), down to about 0.5 m below the just-taut hook (134 m), to set the block
+    # down and slacken the slings.
     hoist:
-      initial_paid_out_m: 120
       min_paid_out_m: 12
-      max_paid_out_m: 129
+      max_paid_out_m: 134
       max_speed_mps: 0.4
       max_accel_mps2: 0.2
       falls: 4
@@ -97,13 +97,12 @@ cranes:
       hoist_point_m: [0.0, 0.0, -3.0]
     # 4 m to the +y side of mid-span, above the block's other pair of padeyes.
     trolley: {initial_m: 4.0, min_m: -25.0, max_m: 25.0, max_speed_mps: 0.5, max_accel_mps2: 0.2}
-    # Four falls; 98 m paid out: its hook hangs 24.5 m below the hoist point, at z = 21.5 m,
-    # level with the upper trolley's. Hook limits: up to 3 m under the trolley (12 m), down to
-    # the block's bottom about 0.5 m above the quay (107 m, with the upper hook at 129 m).
+    # Four falls, just taut: its hook 27.4 m under the hoist point, level with the upper
+    # trolley's at z = 18.6 m (109.8 m paid out). Hook limits: up to 3 m under the trolley
+    # (12 m), down to about 0.5 m below the just-taut hook (112 m).
     hoist:
-      initial_paid_out_m: 98
       min_paid_out_m: 12
-      max_paid_out_m: 107
+      max_paid_out_m: 112
       max_speed_mps: 0.4
       max_accel_mps2: 0.2
       falls: 4
@@ -129,6 +128,15 @@ payloads:
   - id: block
     shape: {type: box, size_m: [12.0, 10.0, 4.0]}
     mass_kg: 150000
+    # On the quay under the trolleys, its centre of gravity at mid-span (the padeyes of the upper
+    # trolley's slings 2 m to its -y side, the lower's 4 m to its +y side); z left out: its
+    # bottom on the quay's top (z = 3 m), its centre at z = 5 m.
+    initial: {on: quay, position_m: [0.0, 0.0]}
 
-# Contacts on (the default): the block has nothing to touch (no vessel, no seabed in infinite
-# water depth).
+# Contacts on (the default, with the default restitution 0.2 and friction 0.3): the block and the
+# quay, a ground box of the world from its top at the rails' level (z = 3 m) down to 7 m below
+# the still water level, 240 m along the rails (their 200 m and the portal's overhang) and 80 m
+# across (the legs at y = +-30 m). No seabed (deep water).
+contacts:
+  ground:
+    - {id: quay, center_m: [0.0, 0.0, -2.0], size_m: [240.0, 80.0, 10.0]}
