@@ -223,4 +223,26 @@ HangingStaticsResult SolveHangingStatics(const Model& model,
   return result;
 }
 
+Vec3 HookAboveRestingPayload(const rigging::RiggingModel& rig, const RigidTransform& X_WL,
+                             const Vec3& p_WT) {
+  constexpr double kSlingSlack_m = 0.01;
+  double z = p_WT.z();
+  for (int s = 0; s < std::min(rig.num_slings, rigging::kMaxSlings); ++s) {
+    const Vec3 p_WP = X_WL * rig.slings[s].p_LP;
+    const double r2 = (p_WP - p_WT).head<2>().squaredNorm();
+    const double l2 = rig.slings[s].length_m * rig.slings[s].length_m;
+    z = std::min(z, p_WP.z() + std::sqrt(std::max(0.0, l2 - r2)));
+  }
+  return {p_WT.x(), p_WT.y(), z - kSlingSlack_m};
+}
+
+double JustTautPaidOut(const rigging::RiggingModel& rig, const Vec3& p_WT, const Vec3& p_W_end,
+                       double gravity_mps2) {
+  const double n = std::max(rig.wire.n_falls, 1);
+  const double l = (p_W_end - p_WT).norm();
+  const double c =
+      rig.has_hook ? rigging::HookMass(rig, l) * gravity_mps2 / (n * rig.wire.ea_N) : 0.0;
+  return (n * l - c * rig.wire.fixed_length_m) / (1.0 + c);
+}
+
 }  // namespace liftsim

@@ -43,23 +43,6 @@ Vec6 StaticLoadWrench_W(const Model& model, int k, const Workspace& ws, const St
   return w;
 }
 
-// The hook block over a resting payload: straight below the boom tip (so that it hangs at rest on
-// its rope), 1 cm below the height at which its first sling would go taut (so that the payload
-// settling into its contact, tens of micrometres, does not load them): for padeye P_i at
-// horizontal distance r_i from the hook, the sling is straight at z_i + sqrt(L_i^2 - r_i^2).
-Vec3 HookAboveRestingPayload(const rigging::RiggingModel& rig, const RigidTransform& X_WL,
-                             const Vec3& p_WT) {
-  constexpr double kSlingSlack_m = 0.01;
-  double z = p_WT.z();
-  for (int s = 0; s < std::min(rig.num_slings, rigging::kMaxSlings); ++s) {
-    const Vec3 p_WP = X_WL * rig.slings[s].p_LP;
-    const double r2 = (p_WP - p_WT).head<2>().squaredNorm();
-    const double l2 = rig.slings[s].length_m * rig.slings[s].length_m;
-    z = std::min(z, p_WP.z() + std::sqrt(std::max(0.0, l2 - r2)));
-  }
-  return {p_WT.x(), p_WT.y(), z - kSlingSlack_m};
-}
-
 // Resting payloads at their given poses; the hooks of their cranes above them, and a paid-out
 // length <= 0 made "just taut".
 void PlaceRestingPayloads(const Model& model, const Workspace& ws, State* state) {
@@ -82,14 +65,8 @@ void PlaceRestingPayloads(const Model& model, const Workspace& ws, State* state)
     CraneState& cs = state->cranes[i];
     if (rig.has_hook) cs.rigging.hook = {p_W_end, Vec3::Zero()};
     if (model.initial.cranes[i].paid_out_m <= 0.0) {
-      // Just taut: the slings straight and unloaded, the rope carrying the hook block alone,
-      //   n T = m_H g,  T = EA (n l - p) / (p + L_fixed)  =>  p = (n l - c L_fixed) / (1 + c),
-      // c = m_H g / (n EA) (no hook block: p = n l, the rope at zero tension).
-      const double n = std::max(rig.wire.n_falls, 1);
-      const double l = (p_W_end - ws.X_WT[i].p_AB).norm();
-      const double c =
-          rig.has_hook ? rigging::HookMass(rig, l) * model.gravity_mps2 / (n * rig.wire.ea_N) : 0.0;
-      cs.rigging.winch.paid_out_m = (n * l - c * rig.wire.fixed_length_m) / (1.0 + c);
+      cs.rigging.winch.paid_out_m =
+          JustTautPaidOut(rig, ws.X_WT[i].p_AB, p_W_end, model.gravity_mps2);
     }
   }
 }

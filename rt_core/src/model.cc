@@ -29,8 +29,18 @@ Mat6 RigidBodyMassAtOrigin(double mass_kg, const Vec3& p_VG, const Mat3& I_G) {
   return m;
 }
 
+// A vessel level at its station: X_WV.
+RigidTransform StationPose(const VesselModel& v) {
+  return {Quat(Eigen::AngleAxisd(v.yaw_station_rad, Vec3::UnitZ())),
+          Vec3(v.p_WV_station.x(), v.p_WV_station.y(), 0.0)};
+}
+
 // The static tension in air of every rigging element (the DAF's reference, rigging/monitors.h):
-// every payload hanging at rest from its cranes, their vessels level at their stations.
+// every payload hanging at rest from its cranes, their vessels level at their stations. A "just
+// taut" start (paid out <= 0) of a crane rigged to a resting payload takes the length that is
+// just taut at the payload's resting pose: the static shares are those of lifting it off from
+// there (two hoists at different heights share it as the lever rule says). Without a resting
+// payload such a start uses the upper hook limit's length.
 void ComputeStaticTensions(Model* model) {
   State state;
   std::array<Vec3, kMaxCranes> p_WT{};
@@ -39,17 +49,24 @@ void ComputeStaticTensions(Model* model) {
     const CraneModel& crane = model->cranes[i];
     CraneState& cs = state.cranes[i];
     cs = InitialCraneState(model->initial.cranes[i]);
-    // A "just taut" start (<= 0) has no length yet: the statics use the upper hook limit's.
-    cs.rigging.winch.paid_out_m =
-        std::max(model->initial.cranes[i].paid_out_m, crane.rigging.winch.min_paid_out_m);
     const Vec3 p_VT = crane.X_VC * HoistTipInBase(crane, cs).p_CT;
-    if (crane.vessel_index < 0) {
-      p_WT[i] = p_VT;
-    } else {
-      const VesselModel& v = model->vessels[crane.vessel_index];
-      p_WT[i] = Eigen::AngleAxisd(v.yaw_station_rad, Vec3::UnitZ()) * p_VT +
-                Vec3(v.p_WV_station.x(), v.p_WV_station.y(), 0.0);
+    p_WT[i] =
+        crane.vessel_index < 0 ? p_VT : StationPose(model->vessels[crane.vessel_index]) * p_VT;
+    const rigging::RiggingModel& rig = crane.rigging;
+    const int j = crane.payload_index;
+    double paid_out = std::max(model->initial.cranes[i].paid_out_m, rig.winch.min_paid_out_m);
+    if (model->initial.cranes[i].paid_out_m <= 0.0 && j >= 0 &&
+        j < static_cast<int>(model->initial.payloads.size()) &&
+        model->initial.payloads[j].resting) {
+      const InitialConditions::Payload& init = model->initial.payloads[j];
+      const RigidTransform X_WL = init.vessel_index >= 0
+                                      ? StationPose(model->vessels[init.vessel_index]) * init.X_PL
+                                      : init.X_PL;
+      const Vec3 p_W_end =
+          rig.has_hook ? HookAboveRestingPayload(rig, X_WL, p_WT[i]) : X_WL * rig.p_LA;
+      paid_out = JustTautPaidOut(rig, p_WT[i], p_W_end, model->gravity_mps2);
     }
+    cs.rigging.winch.paid_out_m = paid_out;
   }
   std::array<bool, kMaxPayloads> hanging{};
   hanging.fill(true);

@@ -217,6 +217,32 @@ TEST(GantryCraneStep, OnePortalCarriesBothTrolleysAndTheirLoad) {
   EXPECT_LT(worst, 1e-9 * peak);
 }
 
+// The same beam resting on the quay with both hoists just taut (the rails at the quay's top): the
+// DAF's static reference is the load share of lifting it off from there, the lever rule, even
+// though the two hoist points (and so the just-taut lengths) differ by 4 m.
+TEST(GantryCraneStep, JustTautHoistsOfARestingLoadHaveTheLeverRulesStaticLoads) {
+  Model m = TandemLift();
+  for (InitialConditions::Crane& ic : m.initial.cranes)
+    ic.paid_out_m = 0.0;  // just taut
+  m.initial.payloads.push_back({true, -1, {Quat::Identity(), Vec3(5.0, 0.0, 1.5)}});
+  GroundBox quay;
+  quay.id = "quay";
+  quay.X_WS.p_AB = Vec3(0.0, 0.0, -5.0);
+  quay.size_m = Vec3(200.0, 100.0, 10.0);
+  m.contacts = MakeModelContacts(m, {0.2, 0.3}, true, {quay});
+  Sim sim(std::move(m));
+  sim.Run(1);
+  const double W = 200e3 * sim.model.gravity_mps2;
+  const double s1 = sim.out.cranes[0].static_load_N, s2 = sim.out.cranes[1].static_load_N;
+  std::printf("just taut on the quay: static loads %.6e N and %.6e N (lever rule %.6e, %.6e)\n", s1,
+              s2, 0.6 * W, 0.4 * W);
+  EXPECT_NEAR(s1 / (0.6 * W), 1.0, 1e-3);
+  EXPECT_NEAR(s2 / (0.4 * W), 1.0, 1e-3);
+  sim.Run(1000);
+  EXPECT_TRUE(sim.out.payloads[0].in_contact);
+  EXPECT_LT(sim.out.cranes[0].hook_load_N, 1e-3 * W);  // resting: the ropes just taut
+}
+
 // Sharing a portal needs the same rails, an owner that comes first, and one set of portal masses.
 TEST(GantryCraneStep, ASharedPortalIsChecked) {
   Model m = TandemLift();

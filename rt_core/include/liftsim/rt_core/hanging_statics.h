@@ -24,6 +24,21 @@ struct HangingStaticsResult {
 // single wire's attachment point.
 Vec3 RiggingApex_L(const rigging::RiggingModel& rigging);
 
+// The hook block over a resting payload: straight below the tip p_WT (so that it hangs at rest on
+// its rope), 1 cm below the height at which its first sling would go taut (so that the payload
+// settling into its contact, tens of micrometres, does not load them): for padeye P_i at
+// horizontal distance r_i from the hook, the sling is straight at z_i + sqrt(L_i^2 - r_i^2).
+Vec3 HookAboveRestingPayload(const rigging::RiggingModel& rig, const RigidTransform& X_WL,
+                             const Vec3& p_WT);
+
+// The "just taut" paid-out length of a crane rigged to a resting payload: the slings straight and
+// unloaded, the rope carrying the hook block alone (p_W_end: the hook above the payload, or the
+// single wire's attachment point),
+//   n T = m_H g,  T = EA (n l - p) / (p + L_fixed)  =>  p = (n l - c L_fixed) / (1 + c),
+// l = |p_W_end - p_WT|, c = m_H g / (n EA) (no hook block: p = n l, the rope at zero tension).
+double JustTautPaidOut(const rigging::RiggingModel& rig, const Vec3& p_WT, const Vec3& p_W_end,
+                       double gravity_mps2);
+
 // Newton-Raphson (Levenberg-Marquardt damped, Jacobian by central differences) on the positions
 // of the hook blocks and the poses of the hanging payloads (hanging[j]) such that the net force
 // and torque on each vanish: gravity and the rigging loads of CalcRiggingLoads at zero velocity.
