@@ -50,6 +50,14 @@ cranes:
     # the waterline; the payload hangs 6.7 m clear of the ship's side with its bottom 12 m above
     # the sea.
     luff: {initial_deg: 70, min_deg: 10, max_deg: 80, max_speed_degps: 3, max_accel_degps2: 3}
+    # The crane's own 145 t (1.5 % of the vessel's 9777 t, which includes it as it starts: slewed
+    # out with the boom at 70 deg). The machinery house (winches, power pack, cabin) carries the
+    # boom heel pin at its front top; the counterweight hangs off its back; the 30 m box-section
+    # boom weighs 1.5 t/m. Centres in C at slew 0 (they slew with the house).
+    structure:
+      house: {mass_kg: 60000, size_m: [7.0, 5.0, 4.5], center_m: [-0.5, 0.0, 2.25]}
+      counterweight: {mass_kg: 40000, size_m: [2.0, 4.5, 3.0], center_m: [-5.0, 0.0, 2.5]}
+      boom: {mass_kg: 45000, width_m: 2.0, depth_m: 2.5}
     # Main hoist, single fall: 30 m/min.
     hoist:
       initial_paid_out_m: 20
