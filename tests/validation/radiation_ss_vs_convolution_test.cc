@@ -3,11 +3,13 @@
 // retardation function within 1 % RMS; the fit is stable, strictly proper, zero at s = 0 and its
 // damping is non-negative. First on an analytic database, then on the ITI barge (WAMIT), whose fit
 // is also compared in frequency response with the database's own barge.ss (OpenFAST HydroDyn),
-// then on the supply vessel (VERES), whose coupled passivity needs the residue correction.
+// then on the supply vessel (VERES), whose added masses at the low-frequency end contradict its
+// damping (the fit uses the causal counterpart of its damping there).
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -262,12 +264,18 @@ TEST_F(Barge, FitChecks) {
 }
 
 // The 82.8 m supply vessel (ShipX/VERES strip theory), fitted as the vessel validation does
-// (1 %, below 2 rad/s). As fitted, its 6x6 damping is indefinite (scaled smallest eigenvalue
-// -3 % near 0.08 rad/s, below its data 0.105..1.8 rad/s, in roll-yaw and heave-pitch, from the
-// fits' extrapolation); the band-pass damping correction would need more than twice the roll
-// peak and is refused, so the fit corrects the residues of the DOFs concerned instead
-// (EnforceCoupledPassivityByResidues, docs/radiation.md): passive at every frequency, the fit to
-// the data essentially as it was.
+// (1 %, below 2 rad/s). At the low-frequency end its added masses contradict its damping: the
+// database's Im K = w (A - A_inf) differs from the causal Im K of its B (Ogilvie; the retardation
+// function the convolution uses) by 27 % of max |K33| at 0.105 rad/s, 9 % at 0.209, still 2.2 %
+// at 0.33 rad/s, and by less than 0.7 % from 0.45 to 1.4 rad/s; at 0.105 rad/s all nine added
+// masses are 0.52..0.83 of those at 0.209 rad/s (LowFrequencyAddedMassContradictsDamping). The fit
+// uses the causal Im K of B there (low_frequency_consistency) and B's ramp below the data
+// (low_frequency_points); so fitted, its 6x6 damping needs only two small band-pass terms. With
+// the database's low-frequency A as it is, the fits follow it with damping bumps below the data,
+// the 6x6 damping as fitted is indefinite (-3 % near 0.08 rad/s), the band-pass correction would
+// need more than twice the roll peak and is refused, and the residues of the DOFs concerned are
+// corrected instead (EnforceCoupledPassivityByResidues): checked in
+// ResiduePassivityWithTheDatabasesLowFrequencyA. docs/radiation.md.
 class SupplyVessel : public ::testing::Test {
  protected:
   static std::string Stem() {
@@ -279,19 +287,26 @@ class SupplyVessel : public ::testing::Test {
     o.omega_max_radps = 2.0;
     return o;
   }
+  // The database's A at the low-frequency end as it is (the fit before the causality check).
+  static RadiationFitOptions RawOptions() {
+    RadiationFitOptions o = Options();
+    o.low_frequency_consistency = 0.0;
+    o.low_frequency_points.clear();
+    return o;
+  }
   void SetUp() override {
     ASSERT_TRUE(std::filesystem::exists(Stem() + ".re7")) << "no " << Stem();
     auto load = scenarios::hydro::LoadHydroDatabase(Stem());
     ASSERT_TRUE(load.ok()) << load.error().ToString();
     db_ = load.value().database;
     ASSERT_EQ(FitRadiationSystem(db_, Options(), &sys_, &rep_), "");
-    RadiationFitOptions plain = Options();
-    plain.perturb_residues_for_passivity = false;
-    ASSERT_EQ(FitRadiationSystem(db_, plain, &as_fitted_, &rep_as_fitted_), "");
   }
   // The normalised error of pair (i, j) of `sys` against the database over the pair's fit window
-  // (symmetrised, as fitted; recomputed here, not taken from the report).
-  double PairError(const RadiationSystem& sys, const RadiationPairReport& p) const {
+  // (symmetrised, as fitted; recomputed here, not taken from the report): B at every frequency of
+  // the window, A from omega_fit_min_im (above the frequencies where it contradicts B) or, with
+  // `all_a`, everywhere.
+  double PairError(const RadiationSystem& sys, const RadiationFitReport& rep,
+                   const RadiationPairReport& p, bool all_a = false) const {
     double num = 0.0;
     double den = 0.0;
     for (std::size_t k = 0; k < db_.omega_radps.size(); ++k) {
@@ -299,33 +314,121 @@ class SupplyVessel : public ::testing::Test {
       if (w < p.omega_fit_min || w > p.omega_fit_max) continue;
       const double b = 0.5 * (db_.damping[k](p.row, p.col) + db_.damping[k](p.col, p.row));
       const double a = 0.5 * (db_.added_mass[k](p.row, p.col) + db_.added_mass[k](p.col, p.row));
-      const Cd data(b, w * (a - rep_.a_inf(p.row, p.col)));
-      num += std::norm(sys.FrequencyResponse(w)(p.row, p.col) - data);
-      den += std::norm(data);
+      const Cd data(b, w * (a - rep.a_inf(p.row, p.col)));
+      const Cd e = sys.FrequencyResponse(w)(p.row, p.col) - data;
+      const bool use_a = all_a || w >= p.omega_fit_min_im;
+      num += e.real() * e.real() + (use_a ? e.imag() * e.imag() : 0.0);
+      den += b * b + (use_a ? data.imag() * data.imag() : 0.0);
     }
     return std::sqrt(num / den);
   }
   HydroDatabase db_;
   RadiationSystem sys_;
   RadiationFitReport rep_;
-  RadiationSystem as_fitted_;
-  RadiationFitReport rep_as_fitted_;
 };
+
+// The premise of the causality check, from the data: |Im K_data - Im K_causal(B)| / max |K| per
+// pair at the lowest frequencies and over the resonances.
+TEST_F(SupplyVessel, LowFrequencyAddedMassContradictsDamping) {
+  const int kPairs[][2] = {{2, 2}, {4, 4}, {2, 4}, {1, 1}, {3, 3}, {5, 5}};
+  const double w1 = db_.omega_radps[0];
+  const double w2 = db_.omega_radps[1];
+  for (const auto& [i, j] : kPairs) {
+    const PairSeries s = ExtractPair(db_, i, j);
+    const std::vector<double> k = RetardationSamples(s.omega, s.b, 0.02, 4001);
+    double max_k = 0.0;
+    double mid = 0.0;  // 0.45..1.4 rad/s
+    std::vector<double> r(s.omega.size());
+    for (std::size_t q = 0; q < s.omega.size(); ++q) {
+      const double w = s.omega[q];
+      if (w > 2.0) break;
+      const Cd data(s.b[q], w * (s.a[q] - rep_.a_inf(i, j)));
+      max_k = std::max(max_k, std::abs(data));
+      r[q] = std::abs(data.imag() + SineTransform(k, 0.02, w));
+    }
+    for (std::size_t q = 0; q < s.omega.size(); ++q) {
+      r[q] /= max_k;
+      if (s.omega[q] >= 0.45 && s.omega[q] <= 1.4) mid = std::max(mid, r[q]);
+    }
+    std::printf(
+        "K%d%d: |Im K data - causal(B)| / max|K|: %.3f at %.3f, %.3f at %.3f, %.3f at %.3f rad/s, "
+        "at most %.4f over 0.45..1.4 rad/s; A(%.3f) / A(%.3f) = %.3f\n",
+        i + 1, j + 1, r[0], w1, r[1], w2, r[3], s.omega[3], mid, w1, w2, s.a[0] / s.a[1]);
+    EXPECT_GT(r[0], 0.05) << "K" << i + 1 << j + 1;  // the lowest frequency, every pair
+    EXPECT_LT(mid, 0.01) << "K" << i + 1 << j + 1;   // consistent over the resonances
+    EXPECT_LT(s.a[0] / s.a[1], 0.85) << "K" << i + 1 << j + 1;
+    if (i == 2 || i == 4) {  // heave and pitch: the low end as a whole
+      EXPECT_GT(r[0], 0.2);
+      EXPECT_GT(r[1], 0.05);
+    }
+  }
+  // The fit: the causal Im K of B at the inconsistent low end of every pair; the ramp points
+  // below the data where B(w1) is not negligible (heave, pitch: 18-21 % of their peaks).
+  for (const RadiationPairReport& p : rep_.pairs) {
+    if (!p.fitted) continue;
+    const bool heave_pitch = (p.row == 2 || p.row == 4) && (p.col == 2 || p.col == 4);
+    EXPECT_GE(p.low_frequency_replaced, heave_pitch ? 4 : 1) << "K" << p.row + 1 << p.col + 1;
+    EXPECT_GT(p.omega_fit_min_im, heave_pitch ? 0.3 : w1) << "K" << p.row + 1 << p.col + 1;
+    EXPECT_EQ(p.low_frequency_points, heave_pitch ? 3 : 0) << "K" << p.row + 1 << p.col + 1;
+  }
+}
 
 TEST_F(SupplyVessel, FitChecks) {
   std::printf("%s", rep_.Summary().c_str());
   EXPECT_LE(rep_.num_states, kMaxRadiationStates);
-  // Test premise: indefinite as fitted, the band-pass correction refused.
-  EXPECT_LT(rep_.min_damping_as_fitted, -0.01);
-  EXPECT_TRUE(rep_.passivity_rejected);
-  EXPECT_FALSE(CheckRadiationSystem(as_fitted_).passive);
-  EXPECT_TRUE(rep_.residues_perturbed) << rep_.residue_message;
+  // Fitted to causal data at the low end, the 6x6 damping is almost semi-definite as fitted; the
+  // band-pass correction is small.
+  EXPECT_FALSE(rep_.passivity_rejected);
+  EXPECT_LT(rep_.passivity_max_added, 0.02);
+  EXPECT_FALSE(rep_.residues_perturbed);
   ExpectChecks(sys_, true);
   // Coupled passivity on a dense grid five decades beyond the data on both sides.
   const double w_lo = db_.omega_radps.front();
   const double w_hi = db_.omega_radps.back();
   const RadiationChecks wide = CheckRadiationSystem(sys_, w_lo * 1e-5, w_hi * 1e5, 50000);
-  const RadiationChecks wide0 = CheckRadiationSystem(as_fitted_, w_lo * 1e-5, w_hi * 1e5, 50000);
+  std::printf("coupled passivity %.3g..%.3g rad/s: min scaled eigenvalue %.3g at %.3g rad/s\n",
+              w_lo * 1e-5, w_hi * 1e5, wide.min_damping_relative, wide.worst_omega);
+  EXPECT_TRUE(wide.passive);
+  EXPECT_GE(wide.min_damping_relative, -kPassivityTolerance) << "at " << wide.worst_omega;
+  EXPECT_TRUE(wide.stable);
+  EXPECT_TRUE(wide.zero_at_origin) << wide.max_k0_relative;
+  // The fit to the data it uses (B in the window, A above its inconsistent low end) within the
+  // 1 % target.
+  for (const RadiationPairReport& p : rep_.pairs) {
+    if (!p.fitted) continue;
+    const double e = PairError(sys_, rep_, p);
+    std::printf("K%d%d error against the data: %.4f (A from %.3f rad/s), %.4f with every A\n",
+                p.row + 1, p.col + 1, e, p.omega_fit_min_im, PairError(sys_, rep_, p, true));
+    EXPECT_NEAR(e, p.error_final, 1e-9) << "K" << p.row + 1 << p.col + 1;
+    EXPECT_LT(e, 0.01) << "K" << p.row + 1 << p.col + 1;
+  }
+}
+
+// The fit with the database's low-frequency A as it is: indefinite as fitted, the band-pass
+// correction refused, corrected by residue perturbation: passive at every frequency, the fit to
+// the data essentially as it was.
+TEST_F(SupplyVessel, ResiduePassivityWithTheDatabasesLowFrequencyA) {
+  RadiationSystem sys;
+  RadiationFitReport rep;
+  ASSERT_EQ(FitRadiationSystem(db_, RawOptions(), &sys, &rep), "");
+  RadiationFitOptions plain = RawOptions();
+  plain.perturb_residues_for_passivity = false;
+  RadiationSystem as_fitted;
+  RadiationFitReport rep_as_fitted;
+  ASSERT_EQ(FitRadiationSystem(db_, plain, &as_fitted, &rep_as_fitted), "");
+  std::printf("%s", rep.Summary().c_str());
+  EXPECT_LE(rep.num_states, kMaxRadiationStates);
+  // Test premise: indefinite as fitted, the band-pass correction refused.
+  EXPECT_LT(rep.min_damping_as_fitted, -0.01);
+  EXPECT_TRUE(rep.passivity_rejected);
+  EXPECT_FALSE(CheckRadiationSystem(as_fitted).passive);
+  EXPECT_TRUE(rep.residues_perturbed) << rep.residue_message;
+  ExpectChecks(sys, true);
+  // Coupled passivity on a dense grid five decades beyond the data on both sides.
+  const double w_lo = db_.omega_radps.front();
+  const double w_hi = db_.omega_radps.back();
+  const RadiationChecks wide = CheckRadiationSystem(sys, w_lo * 1e-5, w_hi * 1e5, 50000);
+  const RadiationChecks wide0 = CheckRadiationSystem(as_fitted, w_lo * 1e-5, w_hi * 1e5, 50000);
   std::printf(
       "coupled passivity %.3g..%.3g rad/s: min scaled eigenvalue %.3g at %.3g rad/s "
       "(as fitted %.3g at %.3g)\n",
@@ -337,32 +440,36 @@ TEST_F(SupplyVessel, FitChecks) {
   EXPECT_TRUE(wide.zero_at_origin) << wide.max_k0_relative;
   // The fit to the data inside its range: essentially as it was (every pair within the 1 %
   // target, none more than 0.25 percentage points worse).
-  for (const RadiationPairReport& p : rep_.pairs) {
+  for (const RadiationPairReport& p : rep.pairs) {
     if (!p.fitted) continue;
-    const double before = PairError(as_fitted_, p);
-    const double after = PairError(sys_, p);
+    EXPECT_EQ(p.omega_fit_min_im, p.omega_fit_min);  // every A used
+    const double before = PairError(as_fitted, rep, p);
+    const double after = PairError(sys, rep, p);
     std::printf("K%d%d error against the data: %.4f as fitted, %.4f passive\n", p.row + 1,
                 p.col + 1, before, after);
     EXPECT_NEAR(after, p.error_final, 1e-9) << "K" << p.row + 1 << p.col + 1;
     EXPECT_LT(after, 0.01) << "K" << p.row + 1 << p.col + 1;
     EXPECT_LT(after - before, 0.0025) << "K" << p.row + 1 << p.col + 1;
   }
-  EXPECT_LT(rep_.residue_max_error_increase, 0.0025);
-  EXPECT_LE(rep_.extra_pole_pairs, 2 * rep_.perturbed_pairs);
+  EXPECT_LT(rep.residue_max_error_increase, 0.0025);
+  EXPECT_LE(rep.extra_pole_pairs, 2 * rep.perturbed_pairs);
 }
 
-// Free decay (the supply vessel's mass and hydrostatics from its .re7): against the convolution
-// of the database's retardation functions, the corrected fit is no worse than the fit as it was
-// (half a percentage point of RMS difference allowed). Neither is within the barge's 1 % in heave
-// and pitch: the convolution also sees the data above 2 rad/s, where strip theory's A and B are
-// not those of one causal K, and the fit does not (docs/radiation.md). The corrected heave and
-// pitch fits are closer to their data (errors 0.49 and 0.48 % against 0.83 and 0.95 %), and
-// their free decays closer to the convolution; the difference to the fit as it was is printed.
+// Free decay (the supply vessel's mass and hydrostatics from its .re7) against the direct
+// convolution of the retardation functions of the database's B (data to 3.14 rad/s, w^-3 tail,
+// 60 s memory): within the barge's 1 %. With the database's low-frequency A as it is (and the
+// residue correction) the differences were heave 1.62 %, roll 0.48 %, pitch 1.72 % (printed):
+// heave and pitch free decays are sensitive to K(iw) below 0.3 rad/s (the slow return to rest;
+// 1.8 of the 1.9 % in heave, split by frequency), where that fit followed the contradicting A
+// with damping below its data that B does not have (docs/radiation.md).
 TEST_F(SupplyVessel, FreeDecayHeaveRollPitch) {
   ASSERT_TRUE(db_.has_mass && db_.has_restoring);
+  RadiationSystem raw;
+  RadiationFitReport rep_raw;
+  ASSERT_EQ(FitRadiationSystem(db_, RawOptions(), &raw, &rep_raw), "");
   const double dt = 0.05;
   Formulations f = Build(db_, sys_, dt, 60.0, {});
-  Formulations g = Build(db_, as_fitted_, dt, 60.0, {});
+  Formulations g = Build(db_, raw, dt, 60.0, {});
   const Mat6 m = db_.mass + rep_.a_inf;
   const int steps = static_cast<int>(100.0 / dt);
   const std::vector<std::pair<int, double>> cases = {{2, 1.0}, {3, 0.1}, {4, 0.05}};
@@ -370,16 +477,14 @@ TEST_F(SupplyVessel, FreeDecayHeaveRollPitch) {
     Vec6 eta0 = Vec6::Zero();
     eta0(dof) = x0;
     const Record ss = Simulate(m, db_.restoring, eta0, dt, steps, f.SsMemory());
-    const Record fitted = Simulate(m, db_.restoring, eta0, dt, steps, g.SsMemory());
+    const Record ss_raw = Simulate(m, db_.restoring, eta0, dt, steps, g.SsMemory());
     const Record cv = Simulate(m, db_.restoring, eta0, dt, steps, f.ConvMemory());
-    const double e = RmsDiff(ss.eta, fitted.eta, dof);
-    const double e_cv = RmsDiff(ss.eta, cv.eta, dof);
-    const double e_cv0 = RmsDiff(fitted.eta, cv.eta, dof);
+    const double e = RmsDiff(ss.eta, cv.eta, dof);
     std::printf(
-        "supply free decay DOF %d: RMS difference to the fit as it was %.4f %%; to the "
-        "convolution %.4f %% (as fitted %.4f %%)\n",
-        dof + 1, 100 * e, 100 * e_cv, 100 * e_cv0);
-    EXPECT_LT(e_cv, e_cv0 + 0.005) << "DOF " << dof + 1;
+        "supply free decay DOF %d: RMS difference %.4f %% (with the database's low-frequency A "
+        "as it is %.4f %%)\n",
+        dof + 1, 100 * e, 100 * RmsDiff(ss_raw.eta, cv.eta, dof));
+    EXPECT_LT(e, 0.01) << "DOF " << dof + 1;
   }
 }
 

@@ -141,14 +141,21 @@ std::string RadiationFitReport::Summary() const {
                     p.max_damping);
     } else {
       std::snprintf(line, sizeof line,
-                    "K%d%d: order %d, error %.4f, %d points %.3g..%.3g rad/s (A to %.3g), "
+                    "K%d%d: order %d, error %.4f, %d points %.3g..%.3g rad/s (A %.3g..%.3g), "
                     "irregular %.3g, passive %s%s",
                     p.row + 1, p.col + 1, p.order, p.error, p.points, p.omega_fit_min,
-                    p.omega_fit_max, p.omega_fit_max_im, p.omega_irregular,
+                    p.omega_fit_max, p.omega_fit_min_im, p.omega_fit_max_im, p.omega_irregular,
                     p.passive ? "yes" : "no",
                     p.passivity_rounds > 0 ? " (residues perturbed)" : "");
       s += line;
       line[0] = '\0';
+      if (p.low_frequency_replaced > 0 || p.low_frequency_points > 0) {
+        std::snprintf(line, sizeof line,
+                      "; causal Im K of B at the %d lowest frequencies, %d points below",
+                      p.low_frequency_replaced, p.low_frequency_points);
+        s += line;
+        line[0] = '\0';
+      }
       if (p.extra_pole_pairs > 0 || p.error_final != p.error) {
         std::snprintf(line, sizeof line, "; coupled passivity: +%d pole pairs, error -> %.4f",
                       p.extra_pole_pairs, p.error_final);
@@ -930,7 +937,8 @@ std::string FitRadiationSystem(const HydroDatabase& db, const RadiationFitOption
   }
   rep.a_inf_estimated = !db.has_added_mass_infinite;
   RadiationSystem sys;
-  std::vector<RadiationPairData> fit_data;  // for the residue perturbation
+  std::vector<RadiationPairData> fit_data;       // for the residue perturbation
+  std::vector<RadiationPairData> measured_data;  // the database's part of it (reported errors)
   for (int i = 0; i < 6; ++i) {
     for (int j = options.symmetrise ? i : 0; j < 6; ++j) {
       PairSeries s = series(i, j);
@@ -978,19 +986,71 @@ std::string FitRadiationSystem(const HydroDatabase& db, const RadiationFitOption
       }
       rep.a_inf(i, j) = a_inf;
       if (options.symmetrise) rep.a_inf(j, i) = a_inf;
+      // The database's K(iw) in the fit window (`measured`: what the reported error is against;
+      // imaginary weight 0 where A is not used).
+      RadiationPairData measured{i, j, {}, {}, {}};
+      for (std::size_t k = 0; k < s.omega.size(); ++k) {
+        if (s.omega[k] < options.omega_min_radps || s.omega[k] > w_max_re) continue;
+        measured.omega.push_back(s.omega[k]);
+        measured.k.push_back({s.b[k], s.omega[k] * (s.a[k] - a_inf)});
+        measured.weights.re.push_back(1.0);
+        measured.weights.im.push_back(s.omega[k] <= w_max_im ? 1.0 : 0.0);
+      }
+      if (measured.omega.size() < 4) {
+        return db.source + ": radiation fit of K" + std::to_string(i + 1) + std::to_string(j + 1) +
+               ": fewer than four frequencies in the fit window";
+      }
+      // Causality at the low-frequency end: the Im K(iw) of the retardation function of B.
       std::vector<double> omega;
       std::vector<Cd> kdata;
       FitWeights weights;
-      for (std::size_t k = 0; k < s.omega.size(); ++k) {
-        if (s.omega[k] < options.omega_min_radps || s.omega[k] > w_max_re) continue;
-        omega.push_back(s.omega[k]);
-        kdata.push_back({s.b[k], s.omega[k] * (s.a[k] - a_inf)});
-        weights.re.push_back(1.0);
-        weights.im.push_back(s.omega[k] <= w_max_im ? 1.0 : 0.0);
+      std::vector<Cd> target = measured.k;
+      const bool from_first = measured.omega.front() == s.omega.front();
+      const bool add_low = from_first && !options.low_frequency_points.empty() &&
+                           std::abs(measured.k.front().real()) >=
+                               options.low_frequency_points_min_damping * pr.max_damping;
+      if (options.low_frequency_consistency > 0.0 || add_low) {
+        const OgilvieOptions& og = options.ogilvie;
+        const int count = std::max(2, static_cast<int>(std::ceil(og.memory_s / og.dt_s)) + 1);
+        const std::vector<double> kt =
+            RetardationSamples(s.omega, s.b, og.dt_s, count, og.retardation);
+        auto causal_im = [&](double w) { return -SineTransform(kt, og.dt_s, w); };
+        double scale = 0.0;
+        for (const Cd& v : measured.k)
+          scale = std::max(scale, std::abs(v));
+        if (options.low_frequency_consistency > 0.0) {
+          for (std::size_t k = 0; k < measured.omega.size(); ++k) {
+            if (measured.weights.im[k] == 0.0) break;
+            const double im = causal_im(measured.omega[k]);
+            if (!(std::abs(measured.k[k].imag() - im) >
+                  options.low_frequency_consistency * scale)) {
+              break;
+            }
+            target[k].imag(im);
+            measured.weights.im[k] = 0.0;
+            ++pr.low_frequency_replaced;
+          }
+        }
+        if (add_low) {
+          const double w1 = measured.omega.front();
+          std::vector<double> f = options.low_frequency_points;
+          std::sort(f.begin(), f.end());
+          for (double x : f) {
+            if (!(x > 0.0 && x < 1.0)) continue;
+            omega.push_back(x * w1);
+            kdata.push_back({x * measured.k.front().real(), causal_im(x * w1)});
+            weights.re.push_back(1.0);
+            weights.im.push_back(1.0);
+            ++pr.low_frequency_points;
+          }
+        }
       }
-      if (omega.size() < 4) {
-        return db.source + ": radiation fit of K" + std::to_string(i + 1) + std::to_string(j + 1) +
-               ": fewer than four frequencies in the fit window";
+      for (std::size_t k = 0; k < measured.omega.size(); ++k) {
+        omega.push_back(measured.omega[k]);
+        kdata.push_back(target[k]);
+        weights.re.push_back(1.0);
+        weights.im.push_back(
+            k < static_cast<std::size_t>(pr.low_frequency_replaced) ? 1.0 : measured.weights.im[k]);
       }
       RationalFitOptions ro = options.rational;
       // Only the diagonal terms must be passive on their own; the couplings are checked with
@@ -999,13 +1059,15 @@ std::string FitRadiationSystem(const HydroDatabase& db, const RadiationFitOption
       const RationalFit fit = FitRational(omega, kdata, ro, &weights);
       pr.fitted = true;
       pr.order = fit.order;
-      pr.error = pr.error_final = fit.error;
+      pr.error = pr.error_final = PairDataError(fit.model, measured);
       pr.passive = fit.passive || i != j;
       pr.passivity_rounds = fit.passivity_rounds;
-      pr.omega_fit_min = omega.front();
-      pr.omega_fit_max = omega.back();
-      pr.omega_fit_max_im = std::min(w_max_im, omega.back());
-      pr.points = static_cast<int>(omega.size());
+      pr.omega_fit_min = measured.omega.front();
+      pr.omega_fit_max = measured.omega.back();
+      pr.omega_fit_max_im = std::min(w_max_im, measured.omega.back());
+      pr.omega_fit_min_im = measured.omega[std::min(
+          static_cast<std::size_t>(pr.low_frequency_replaced), measured.omega.size() - 1)];
+      pr.points = static_cast<int>(measured.omega.size());
       rep.pairs.push_back(pr);
       if (!fit.stable) {
         return db.source + ": radiation fit of K" + std::to_string(i + 1) + std::to_string(j + 1) +
@@ -1014,6 +1076,7 @@ std::string FitRadiationSystem(const HydroDatabase& db, const RadiationFitOption
       sys.pairs.push_back({i, j, fit.model});
       if (options.symmetrise && i != j) sys.pairs.push_back({j, i, fit.model});
       fit_data.push_back({i, j, std::move(omega), std::move(kdata), std::move(weights)});
+      measured_data.push_back(std::move(measured));
     }
   }
   if (options.enforce_coupled_passivity) {
@@ -1022,6 +1085,15 @@ std::string FitRadiationSystem(const HydroDatabase& db, const RadiationFitOption
     EnforceCoupledPassivity(options.max_passivity_rounds, options.max_passivity_added, &sys, &rep);
     if (rep.passivity_rejected && options.perturb_residues_for_passivity && options.symmetrise) {
       EnforceCoupledPassivityByResidues(fit_data, options.residue_passivity, &sys, &rep);
+    }
+  }
+  // The final errors against the database (the perturbation's are against all of its targets).
+  for (const RadiationPairData& d : measured_data) {
+    for (RadiationPairReport& r : rep.pairs) {
+      if (r.row != d.row || r.col != d.col) continue;
+      for (const RadiationPair& q : sys.pairs) {
+        if (q.row == d.row && q.col == d.col) r.error_final = PairDataError(q.k, d);
+      }
     }
   }
   rep.num_states = sys.num_states();

@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -68,6 +69,54 @@ TEST(RadiationModel, FitWithoutInfiniteAddedMassUsesOgilvie) {
   EXPECT_NEAR(rep.a_inf(2, 2), 3.0e6, 0.01 * 3.0e6);
   EXPECT_NEAR(rep.a_inf(3, 3), 4.0e8, 0.01 * 4.0e8);
   EXPECT_GT(sys.num_states(), 0);
+}
+
+// Causality at the low-frequency end (RadiationFitOptions::low_frequency_consistency): a
+// database whose added mass at its lowest frequency contradicts its damping (as strip theory's
+// does, docs/radiation.md) is fitted to the causal Im K of its B there; a consistent one is not
+// touched.
+TEST(RadiationModel, LowFrequencyAddedMassThatContradictsTheDampingIsNotFitted) {
+  const std::vector<double> grid = Grid(0.05, 5.0, 0.05);
+  HydroDatabase db = AnalyticDatabase(grid, true);
+  RadiationFitOptions o;
+  o.rational.target_error = 1e-3;
+  o.ogilvie.retardation.tail.exponent = 2.0;
+  o.ogilvie.retardation.tail.end_factor = 200.0;
+  RadiationSystem sys;
+  RadiationFitReport rep;
+  ASSERT_EQ(FitRadiationSystem(db, o, &sys, &rep), "");
+  for (const RadiationPairReport& p : rep.pairs) {
+    if (!p.fitted) continue;
+    EXPECT_EQ(p.low_frequency_replaced, 0) << "K" << p.row + 1 << p.col + 1;
+    EXPECT_EQ(p.omega_fit_min_im, p.omega_fit_min);
+    EXPECT_EQ(p.low_frequency_points, 0) << "B(w1) < 1 % of the peak";
+  }
+  // Heave's added mass at the lowest frequency off by 10 % of max |K33| (in w (A - A_inf)).
+  const testing::AnalyticKernel heave = testing::HeaveKernel();
+  double max_k = 0.0;
+  for (double w : grid)
+    max_k = std::max(max_k, std::abs(heave.K(w)));
+  const double w1 = grid.front();
+  db.added_mass.front()(2, 2) -= 0.1 * max_k / w1;
+  ASSERT_EQ(FitRadiationSystem(db, o, &sys, &rep), "");
+  for (const RadiationPairReport& p : rep.pairs) {
+    if (!p.fitted) continue;
+    const bool heave_pair = p.row == 2 && p.col == 2;
+    EXPECT_EQ(p.low_frequency_replaced, heave_pair ? 1 : 0) << "K" << p.row + 1 << p.col + 1;
+    EXPECT_EQ(p.omega_fit_min_im, heave_pair ? grid[1] : grid.front());
+    if (heave_pair) {
+      EXPECT_LT(p.error, 1e-3);  // against the data it uses
+    }
+  }
+  const double dev = std::abs(sys.FrequencyResponse(w1)(2, 2) - heave.K(w1)) / max_k;
+  EXPECT_LT(dev, 2e-3) << "the fit follows the causal K of B at w1";
+  // Off: the fit follows the contradicting added mass.
+  o.low_frequency_consistency = 0.0;
+  RadiationSystem raw;
+  ASSERT_EQ(FitRadiationSystem(db, o, &raw, &rep), "");
+  const double dev_raw = std::abs(raw.FrequencyResponse(w1)(2, 2) - heave.K(w1)) / max_k;
+  EXPECT_GT(dev_raw, 0.05);
+  std::printf("K33(i w1) - exact: %.2e of max |K| (causal), %.2e (database's A)\n", dev, dev_raw);
 }
 
 TEST(RadiationModel, ChecksOnTheAnalyticFit) {

@@ -29,8 +29,8 @@ namespace liftsim {
 // Radiation states per vessel. The ITI barge fit uses 48 (3 % target) or 81 (1 %) as fitted, the
 // 1 % fit 97 with its coupled-passivity terms (see docs/radiation.md); a ship with all six
 // diagonal terms and the four couplings of port-starboard symmetry at order 10 needs 100; the
-// supply vessel (1 %) 107 as fitted, 159 with the extra poles of its coupled-passivity
-// correction.
+// supply vessel (1 %) 64 (with its low-frequency A as it is, low_frequency_consistency 0: 107 as
+// fitted, 159 with the extra poles of its coupled-passivity correction).
 inline constexpr int kMaxRadiationStates = 192;
 
 using CMat6 = Eigen::Matrix<std::complex<double>, 6, 6>;
@@ -128,14 +128,33 @@ struct RadiationFitOptions {
   int max_passivity_rounds = 12;
   double max_passivity_added = 0.02;
   // When that correction is refused (the deficit is not missing damping but a fit's
-  // extrapolation where the data say nothing: the supply vessel's couplings below its data), the
-  // fits of the DOFs concerned are corrected instead by residue perturbation
-  // (EnforceCoupledPassivityByResidues): least change of their fit to the data, poles kept plus
-  // a few extra poles below the data, subject to Re K(iw) positive semi-definite at every
-  // frequency. Refused in turn (reported) if a pair's fit error grows by more than
-  // residue_passivity.max_error_increase.
+  // extrapolation where the data say nothing: the supply vessel's couplings below its data, with
+  // its low-frequency A as it is), the fits of the DOFs concerned are corrected instead by
+  // residue perturbation (EnforceCoupledPassivityByResidues): least change of their fit to the
+  // data, poles kept plus a few extra poles below the data, subject to Re K(iw) positive
+  // semi-definite at every frequency. Refused in turn (reported) if a pair's fit error grows by
+  // more than residue_passivity.max_error_increase.
   bool perturb_residues_for_passivity = true;
   ResiduePassivityOptions residue_passivity;
+  // Causality at the low-frequency end. The retardation function K(t) (retardation.h) and with it
+  // the direct convolution depend on B(w) only; their Im K(iw) = -int_0^T K(t) sin(w t) dt is the
+  // causal counterpart of B (Ogilvie, T = ogilvie.memory_s). From the lowest fitted frequency up,
+  // as long as the database's Im K = w (A(w) - A_inf) differs from it by more than
+  // low_frequency_consistency x max_w |K(iw)| of the pair, A contradicts B there (strip theory's
+  // A at low frequencies: the supply vessel's A at 0.105..0.33 rad/s, docs/radiation.md), and
+  // the fit uses the causal Im K of B instead of the database's A at those frequencies. Stops at
+  // the first consistent frequency; 0 disables. Databases whose A and B agree (WAMIT, the
+  // analytic ones) are not affected.
+  double low_frequency_consistency = 0.02;
+  // Below the lowest tabulated frequency w1 the data say nothing and the fit is free (damping
+  // bumps of its poles there feed the slow part of free decays). The retardation function assumes
+  // B(w) = B(w1) w / w1 there (B(0) = 0); the fit gets points at these fractions of w1 with that B
+  // and its causal Im K (as above), when that ramp carries damping: B(w1) at least
+  // low_frequency_points_min_damping x max_w |B(w)| of the pair (the supply vessel's heave and
+  // pitch, 18-21 %; not the barge, whose B vanishes at its lowest frequency). Only when the fit
+  // window starts at the first tabulated frequency. Empty: none.
+  std::vector<double> low_frequency_points = {0.25, 0.5, 0.75};
+  double low_frequency_points_min_damping = 0.01;
   // When the database lacks A_inf, it is estimated with Ogilvie's relation.
   OgilvieOptions ogilvie;
   int max_states = kMaxRadiationStates;
@@ -147,7 +166,10 @@ struct RadiationPairReport {
   double max_damping = 0.0;  // max_w |B_ij(w)| (symmetrised)
   bool fitted = false;       // false: skipped as negligible
   int order = 0;
-  double error = 0.0;  // normalised frequency-response error of the fit
+  // Normalised frequency-response error of the fit against the database where the fit uses it:
+  // B at every frequency of the window, A from omega_fit_min_im to omega_fit_max_im (not the
+  // points added below the data, nor the causal values that replace A at its low end).
+  double error = 0.0;
   // ... of the final model (after a residue perturbation for coupled passivity; else = error)
   double error_final = 0.0;
   int extra_pole_pairs = 0;  // poles added by that perturbation
@@ -156,7 +178,12 @@ struct RadiationPairReport {
   double omega_fit_min = 0.0;
   double omega_fit_max = 0.0;
   double omega_fit_max_im = 0.0;  // A(w) used up to here
-  double omega_irregular = 0.0;   // lowest irregular frequency found (inf: none)
+  // ... and from here (above the frequencies where A contradicts B, low_frequency_consistency;
+  // = omega_fit_min when none)
+  double omega_fit_min_im = 0.0;
+  int low_frequency_replaced = 0;  // frequencies whose A is replaced by the causal Im K of B
+  int low_frequency_points = 0;    // points added below the data (low_frequency_points)
+  double omega_irregular = 0.0;    // lowest irregular frequency found (inf: none)
   int points = 0;
 };
 
