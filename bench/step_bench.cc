@@ -63,7 +63,7 @@ liftsim::Model SupplyVesselInJonswap(int num_frequencies) {
   spec.id = "supply";
   spec.hull = {82.8, 19.2, 6.0, 8.0};
   spec.database = std::make_shared<liftsim::HydroDatabase>(loaded->database);
-  spec.radiation.rational.target_error = 0.01;
+  spec.radiation.rational.target_error = 0.005;
   spec.radiation.omega_max_radps = 2.0;
   spec.damping_ratio[3] = 0.05;
   liftsim::Model model;

@@ -28,7 +28,7 @@ vessels:
       beam_m: 19.2
       draft_m: 6.0
       depth_m: 8.0
-      radiation: {target_error: 0.01, omega_max_radps: 2.0}
+      radiation: {target_error: 0.005, omega_max_radps: 2.0}
       viscous_roll_damping: true
     damping_ratio: [0.0, 0.0, 0.0, 0.03, 0.0, 0.0]
     mooring: {surge_Npm: 2.6e4, sway_Npm: 4.0e4, yaw_Nmprad: 1.8e7}

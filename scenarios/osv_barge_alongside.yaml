@@ -28,7 +28,7 @@ vessels:
       depth_m: 8.0
       # Strip theory's coefficients above ~2 rad/s are not those of a causal system: the memory
       # is identified below (docs/radiation.md).
-      radiation: {target_error: 0.01, omega_max_radps: 2.0}
+      radiation: {target_error: 0.005, omega_max_radps: 2.0}
       viscous_roll_damping: true  # VERES's linear viscous roll damping at the roll resonance
     damping_ratio: [0.0, 0.0, 0.0, 0.03, 0.0, 0.0]
     # Soft station keeping, natural periods near 100 s (DP comes later).

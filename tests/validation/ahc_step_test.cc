@@ -40,7 +40,7 @@ const VesselModel& SupplyVessel() {
     spec.id = "osv";
     spec.hull = {82.8, 19.2, 6.0, 8.0};
     spec.database = std::make_shared<HydroDatabase>(loaded->database);
-    spec.radiation.rational.target_error = 0.01;
+    spec.radiation.rational.target_error = 0.005;
     spec.radiation.omega_max_radps = 2.0;
     spec.damping_ratio[3] = 0.05;
     spec.mooring_stiffness = Vec3(4e4, 5.8e4, 2.7e7);

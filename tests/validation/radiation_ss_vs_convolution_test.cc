@@ -264,7 +264,7 @@ TEST_F(Barge, FitChecks) {
 }
 
 // The 82.8 m supply vessel (ShipX/VERES strip theory), fitted as the vessel validation does
-// (1 %, below 2 rad/s). At the low-frequency end its added masses contradict its damping: the
+// (0.5 %, below 2 rad/s). At the low-frequency end its added masses contradict its damping: the
 // database's Im K = w (A - A_inf) differs from the causal Im K of its B (Ogilvie; the retardation
 // function the convolution uses) by 27 % of max |K33| at 0.105 rad/s, 9 % at 0.209, still 2.2 %
 // at 0.33 rad/s, and by less than 0.7 % from 0.45 to 1.4 rad/s; at 0.105 rad/s all nine added
@@ -283,7 +283,7 @@ class SupplyVessel : public ::testing::Test {
   }
   static RadiationFitOptions Options() {
     RadiationFitOptions o;
-    o.rational.target_error = 0.01;
+    o.rational.target_error = 0.005;
     o.omega_max_radps = 2.0;
     return o;
   }

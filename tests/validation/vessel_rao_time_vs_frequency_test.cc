@@ -241,9 +241,12 @@ TEST(VesselRaoTimeVsFrequency, SupplyVessel) {
   spec.database = db;
   spec.mooring_stiffness = keep.mooring;
   spec.damping_ratio = keep.zeta;
-  spec.radiation.rational.target_error = 0.01;
+  // Fitted to 0.5 %: the fit uses the causal Im K of B where the database's low-frequency A
+  // contradicts its B (docs/radiation.md); at the 1 % target that costs the heave RAO near its
+  // resonance up to 2.8 % against the frequency domain, which uses the database's A as it is.
+  spec.radiation.rational.target_error = 0.005;
   // Strip theory's A(w) and B(w) above ~2 rad/s are not those of one causal K(iw): with them the
-  // heave and pitch fits plateau at 4-7 % error (docs/radiation.md); below, 1 %.
+  // heave and pitch fits plateau at 4-7 % error (docs/radiation.md); below, 0.5 %.
   spec.radiation.omega_max_radps = 2.0;
   VesselModel vessel;
   DatabaseVesselReport report;

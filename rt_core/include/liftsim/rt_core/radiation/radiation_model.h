@@ -29,8 +29,9 @@ namespace liftsim {
 // Radiation states per vessel. The ITI barge fit uses 48 (3 % target) or 81 (1 %) as fitted, the
 // 1 % fit 97 with its coupled-passivity terms (see docs/radiation.md); a ship with all six
 // diagonal terms and the four couplings of port-starboard symmetry at order 10 needs 100; the
-// supply vessel (1 %) 64 (with its low-frequency A as it is, low_frequency_consistency 0: 107 as
-// fitted, 159 with the extra poles of its coupled-passivity correction).
+// supply vessel 64 at 1 %, 92 at 0.5 % (with its low-frequency A as it is,
+// low_frequency_consistency 0: 107 as fitted, 159 with the extra poles of its coupled-passivity
+// correction).
 inline constexpr int kMaxRadiationStates = 192;
 
 using CMat6 = Eigen::Matrix<std::complex<double>, 6, 6>;
