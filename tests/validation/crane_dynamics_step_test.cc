@@ -22,6 +22,7 @@
 #include "liftsim/rt_core/step.h"
 #include "step_sim.h"
 #include "validation_cranes.h"
+#include "validation_vessels.h"
 
 namespace liftsim {
 namespace {
@@ -142,17 +143,6 @@ TEST(CraneDynamicsStep, KnuckleJibHoldingTorquesByStatics) {
   EXPECT_NEAR(o.luff_torque_Nm / luff_torque, 1.0, 1e-9);
 }
 
-BoxVesselSpec Osv(double damping_ratio) {
-  BoxVesselSpec s;
-  s.id = "osv";
-  s.hull = {82.8, 19.2, 6.0, 8.0};
-  s.p_VG = Vec3(0.0, 0.0, 1.3);
-  s.radii_of_gyration_m = Vec3(6.72, 20.7, 20.7);
-  s.damping_ratio = Vec6::Constant(damping_ratio);
-  s.mooring_stiffness = Vec3(5e4, 5e4, 5e8);
-  return s;
-}
-
 // The crane's bodies' centre of gravity moments sum_i m_i p_i in V, in this configuration.
 Vec3 FirstMoment(const CraneModel& c, const CraneState& cs) {
   crane::CraneData scratch;
@@ -162,7 +152,7 @@ Vec3 FirstMoment(const CraneModel& c, const CraneState& cs) {
 
 TEST(CraneDynamicsStep, SlewingAnUnbalancedCraneHeelsTheVesselAsItsRestoringSays) {
   Model m;
-  m.vessels.push_back(MakeBoxVessel(Osv(0.3), 1025.0, 9.80665));
+  m.vessels.push_back(MakeBoxVessel(validation::BoxOsv(0.3), 1025.0, 9.80665));
   // On the centreline 20 m aft, no counterweight, no load: the boom swings from ahead to port.
   CraneModel c = StructuredCrane(0, Vec3(-20.0, 0.0, 8.0), false);
   c.payload_index = -1;
@@ -212,7 +202,7 @@ TEST(CraneDynamicsStep, SlewingInFreeSpaceConservesMomentum) {
   Model m;
   m.gravity_mps2 = g;
   m.sea.gravity_mps2 = g;
-  BoxVesselSpec spec = Osv(0.0);
+  BoxVesselSpec spec = validation::BoxOsv(0.0);
   spec.mooring_stiffness = Vec3::Zero();
   m.vessels.push_back(MakeBoxVessel(spec, 1025.0, g));
   m.vessels[0].restoring.setZero();

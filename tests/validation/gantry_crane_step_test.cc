@@ -28,6 +28,7 @@
 #include "liftsim/rt_core/step.h"
 #include "step_sim.h"
 #include "validation_cranes.h"
+#include "validation_vessels.h"
 
 namespace liftsim {
 namespace {
@@ -322,22 +323,11 @@ TEST(GantryCraneStep, RestsOnTheQuayThenHangsWithItsWeight) {
   EXPECT_NEAR(load_sum / n / weight, 1.0, 1e-3);
 }
 
-BoxVesselSpec Osv(double damping_ratio) {
-  BoxVesselSpec s;
-  s.id = "osv";
-  s.hull = {82.8, 19.2, 6.0, 8.0};
-  s.p_VG = Vec3(0.0, 0.0, 1.3);
-  s.radii_of_gyration_m = Vec3(6.72, 20.7, 20.7);
-  s.damping_ratio = Vec6::Constant(damping_ratio);
-  s.mooring_stiffness = Vec3(5e4, 5e4, 5e8);
-  return s;
-}
-
 // A deck gantry across the box OSV's deck (rails along x at 20 m aft, span 16 m, trolley 18 m
 // above the deck, 40 t): the trolley runs 6 m to +y (port), and the vessel heels.
 TEST(GantryCraneStep, RunningTheTrolleyAcrossTheDeckHeelsTheVesselAsItsRestoringSays) {
   Model m;
-  m.vessels.push_back(MakeBoxVessel(Osv(0.3), 1025.0, 9.80665));
+  m.vessels.push_back(MakeBoxVessel(validation::BoxOsv(0.3), 1025.0, 9.80665));
   CraneModel c = validation::GoliathCrane(0, Vec3(-20.0, 0.0, 2.0));
   c.gantry.span_m = 16.0;
   c.gantry.height_m = 18.0;
