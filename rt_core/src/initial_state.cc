@@ -85,11 +85,8 @@ State MakeInitialState(const Model& model) {
   for (std::size_t i = 0; i < model.cranes.size(); ++i) {
     state.cranes[i] = InitialCraneState(model.initial.cranes[i]);
   }
-  for (std::size_t k = 0; k < model.vessels.size(); ++k) {
-    const VesselModel& vessel = model.vessels[k];
-    state.vessels[k].X_WV = {QuatFromRollPitchYaw({0.0, 0.0, vessel.yaw_station_rad}),
-                             Vec3(vessel.p_WV_station.x(), vessel.p_WV_station.y(), 0.0)};
-  }
+  for (std::size_t k = 0; k < model.vessels.size(); ++k)
+    state.vessels[k].X_WV = StationPose(model.vessels[k]);
   std::array<bool, kMaxPayloads> hanging{};
   for (std::size_t j = 0; j < model.payloads.size() && j < hanging.size(); ++j)
     hanging[j] = !Resting(model, static_cast<int>(j));

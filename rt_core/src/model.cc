@@ -29,12 +29,6 @@ Mat6 RigidBodyMassAtOrigin(double mass_kg, const Vec3& p_VG, const Mat3& I_G) {
   return m;
 }
 
-// A vessel level at its station: X_WV.
-RigidTransform StationPose(const VesselModel& v) {
-  return {Quat(Eigen::AngleAxisd(v.yaw_station_rad, Vec3::UnitZ())),
-          Vec3(v.p_WV_station.x(), v.p_WV_station.y(), 0.0)};
-}
-
 // The static tension in air of every rigging element (the DAF's reference, rigging/monitors.h):
 // every payload hanging at rest from its cranes, their vessels level at their stations. A "just
 // taut" start (paid out <= 0) of a crane rigged to a resting payload takes the length that is
@@ -97,8 +91,8 @@ void CheckSharedPortal(const Model& model, int i, std::ostringstream& err) {
   if (owner.kind != CraneKind::kGantry || owner.portal_crane >= 0) {
     return fail("the owner must be a gantry crane with its own portal");
   }
-  if (owner.vessel_index != c.vessel_index || !owner.X_VC.p_AB.isApprox(c.X_VC.p_AB, 0.0) ||
-      !owner.X_VC.q_AB.isApprox(c.X_VC.q_AB, 0.0) || owner.gantry.span_m != c.gantry.span_m) {
+  if (owner.vessel_index != c.vessel_index || owner.X_VC.p_AB != c.X_VC.p_AB ||
+      owner.X_VC.q_AB.coeffs() != c.X_VC.q_AB.coeffs() || owner.gantry.span_m != c.gantry.span_m) {
     return fail("the two trolleys' rails (vessel, X_VC, span) must be the same");
   }
   if (c.gantry.girder_mass_kg != 0.0 || c.gantry.leg_mass_kg != 0.0) {
@@ -148,6 +142,11 @@ void TakeCranesOutOfTheHulls(Model* model, std::ostringstream& err) {
 }
 
 }  // namespace
+
+RigidTransform StationPose(const VesselModel& vessel) {
+  return {QuatFromRollPitchYaw({0.0, 0.0, vessel.yaw_station_rad}),
+          Vec3(vessel.p_WV_station.x(), vessel.p_WV_station.y(), 0.0)};
+}
 
 std::string FinalizeModel(Model* model) {
   std::ostringstream err;

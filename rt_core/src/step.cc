@@ -54,7 +54,8 @@ void ApplyInputs(const Model& model, const Inputs& inputs, State* state, Workspa
         cmd.constant_tension_enabled && crane.control.has_constant_tension;
     cmd.mops_triggered = cmd.mops_triggered && crane.control.has_mops && !cmd.emergency_stop;
     const double rope_tension = cs.rigging.monitor[rigging::kWireElement].tension_N;
-    ws->radius_m[i] = crane_control::HookRadius(crane, cs);
+    const Vec3 p_CT = HoistTipInBase(crane, cs).p_CT;
+    ws->radius_m[i] = crane_control::HookRadiusOfTip(crane, p_CT);
     ws->lmi[i] = crane_control::LmiReading{};
     if (!crane.control.charts.empty()) {
       const double swl = crane_control::SafeWorkingLoad(crane.control, ws->radius_m[i],
@@ -62,7 +63,7 @@ void ApplyInputs(const Model& model, const Inputs& inputs, State* state, Workspa
       ws->lmi[i] = crane_control::UpdateLmi(crane.control.lmi, rig.wire.n_falls * rope_tension, swl,
                                             &cs.control.lmi);
       if (crane.kind == CraneKind::kGantry) {
-        crane_control::ApplyGantryLmiCutouts(ws->lmi[i], HoistTipInBase(crane, cs).p_CT.y(), &cmd);
+        crane_control::ApplyGantryLmiCutouts(ws->lmi[i], p_CT.y(), &cmd);
       } else {
         crane_control::ApplyLmiCutouts(ws->lmi[i], &cmd);
       }
@@ -73,8 +74,7 @@ void ApplyInputs(const Model& model, const Inputs& inputs, State* state, Workspa
     qdd.resize(crane.tree.num_dofs);
     for (int dof = 0; dof < crane.tree.num_dofs; ++dof) {
       DriveState& d = CraneDrive(crane, &cs, dof);
-      if (dof == kTravelDof && crane.portal_crane >= 0) {
-        // A second trolley rides its owner's portal (updated first: a lower index).
+      if (DriveIsTheOwnersPortal(crane, dof)) {  // (the owner, a lower index, comes first)
         d = state->cranes[crane.portal_crane].travel;
         qdd[dof] = ws->qdd[crane.portal_crane][kTravelDof];
         continue;
@@ -428,7 +428,7 @@ void Integrate(const Model& model, const Workspace& ws, State* state) noexcept {
     CraneState& cs = state->cranes[i];
     const CraneModel& crane = model.cranes[i];
     for (int dof = 0; dof < crane.tree.num_dofs; ++dof) {
-      if (dof == kTravelDof && crane.portal_crane >= 0) {
+      if (DriveIsTheOwnersPortal(crane, dof)) {
         cs.travel = state->cranes[crane.portal_crane].travel;  // (integrated first)
         continue;
       }

@@ -47,7 +47,10 @@ double SafeWorkingLoad(const CraneControlModel& model, double radius_m, double h
 }
 
 double HookRadius(const CraneModel& crane, const CraneState& state) noexcept {
-  const Vec3 p_CT = HoistTipInBase(crane, state).p_CT;
+  return HookRadiusOfTip(crane, HoistTipInBase(crane, state).p_CT);
+}
+
+double HookRadiusOfTip(const CraneModel& crane, const Vec3& p_CT) noexcept {
   if (crane.kind == CraneKind::kGantry) return std::abs(p_CT.y());
   return std::hypot(p_CT.x(), p_CT.y());
 }

@@ -32,6 +32,11 @@ const DriveLimits& CraneDriveLimits(const CraneModel& crane, int dof) noexcept;
 DriveState& CraneDrive(const CraneModel& crane, CraneState* state, int dof) noexcept;
 const DriveState& CraneDrive(const CraneModel& crane, const CraneState& state, int dof) noexcept;
 double CraneDriveCommand(const CraneModel& crane, const CraneCommand& command, int dof) noexcept;
+// Whether the drive of this dof is another crane's: a second trolley's travel rides its owner's
+// portal (CraneModel::portal_crane), whose drive state the step copies.
+inline bool DriveIsTheOwnersPortal(const CraneModel& crane, int dof) noexcept {
+  return dof == kTravelDof && crane.portal_crane >= 0;
+}
 
 // The initial drive positions and paid-out length the scenario gives (the rest of the crane's
 // state starts at zero).

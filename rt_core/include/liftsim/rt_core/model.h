@@ -264,6 +264,9 @@ struct Model {
   InitialConditions initial;
 };
 
+// The vessel at its station, level at the still water level: X_WV (the start of its statics).
+RigidTransform StationPose(const VesselModel& vessel);
+
 // Computes the derived members of each vessel (also the radiation and excitation models, so it
 // is called again after a change of dt or of the sea). Returns an empty string on success, else a
 // description of what is inconsistent (counts over capacity, bad indices, non-positive masses).

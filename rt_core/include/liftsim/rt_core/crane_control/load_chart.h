@@ -23,5 +23,7 @@ double SafeWorkingLoad(const CraneControlModel& model, double radius_m, double h
 // A gantry crane's is the hoist's outreach from the rails' centre line, r = |p_CT.y| (its chart
 // gives the capacity across the span, usually one value; travel does not change it).
 double HookRadius(const CraneModel& crane, const CraneState& state) noexcept;
+// The same from the tip p_CT already known (HoistTipInBase).
+double HookRadiusOfTip(const CraneModel& crane, const Vec3& p_CT) noexcept;
 
 }  // namespace liftsim::crane_control
